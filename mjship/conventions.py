@@ -1,4 +1,4 @@
-"""Units, frames and sign conventions used everywhere in mjship (tested in tests/test_conventions.py).
+"""Units, frames and sign conventions used everywhere in mjship.
 
 Units
     SI inside (m, kg, s, N, rad). Degrees only at the input/output edges (ship files may give
@@ -40,7 +40,16 @@ DOF_NAMES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")  # Capytaine's na
 
 
 def rotation_matrix(roll, pitch, yaw):
-    """Body-to-earth rotation R = Rz(yaw) @ Ry(pitch) @ Rx(roll)."""
+    """Body-to-earth rotation R = Rz(yaw) @ Ry(pitch) @ Rx(roll).
+
+    Parameters
+    ----------
+    roll, pitch, yaw : float, Euler angles [rad] (z-y'-x'' order).
+
+    Returns
+    -------
+    (3, 3) array
+    """
     cr, sr = np.cos(roll), np.sin(roll)
     cp, sp = np.cos(pitch), np.sin(pitch)
     cy, sy = np.cos(yaw), np.sin(yaw)
@@ -51,16 +60,17 @@ def rotation_matrix(roll, pitch, yaw):
     ])
 
 
-def euler_from_matrix(R):
-    """Inverse of :func:`rotation_matrix` (roll, pitch, yaw); pitch in [-pi/2, pi/2]."""
-    pitch = -np.arcsin(np.clip(R[2, 0], -1.0, 1.0))
-    roll = np.arctan2(R[2, 1], R[2, 2])
-    yaw = np.arctan2(R[1, 0], R[0, 0])
-    return np.array([roll, pitch, yaw])
-
-
 def quat_from_euler(roll, pitch, yaw):
-    """MuJoCo quaternion (w, x, y, z) of :func:`rotation_matrix`."""
+    """MuJoCo quaternion (w, x, y, z) of :func:`rotation_matrix`.
+
+    Parameters
+    ----------
+    roll, pitch, yaw : float, Euler angles [rad].
+
+    Returns
+    -------
+    (4,) array
+    """
     cr, sr = np.cos(roll / 2), np.sin(roll / 2)
     cp, sp = np.cos(pitch / 2), np.sin(pitch / 2)
     cy, sy = np.cos(yaw / 2), np.sin(yaw / 2)

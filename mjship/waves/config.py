@@ -140,7 +140,6 @@ def _record(table, file, beta, common, info):
     sea = Sea(amp, omega, beta, phase, info={**info, "record_mean": mean}, **common)
     # shift the phases so that the record is reproduced at (x0, y0) rather than at the origin
     sea.phase = phase - sea.k * (x0 * np.cos(beta) + y0 * np.sin(beta))
-    sea._prepare()
     return sea
 
 

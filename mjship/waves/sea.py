@@ -88,10 +88,12 @@ class Sea:
                              value=precision)
         self.precision = precision
         self.info = dict(info or {})
-        self._prepare()
+        self.refresh()
 
     # -- derived arrays -------------------------------------------------------------------
-    def _prepare(self):
+    def refresh(self):
+        """Recompute the derived arrays after the component arrays (direction, k, amplitude,
+        omega, depth) were changed in place; phase changes need no refresh."""
         cb, sb = np.cos(self.direction), np.sin(self.direction)
         self._kxy = np.stack([self.k * cb, self.k * sb])  # (2, n)
         self._cb, self._sb = cb, sb
