@@ -84,12 +84,25 @@ def _half_contour(a1, a3, theta):
 
 
 def solve_lewis(a1, a3, ms, omega, rho=1025.0, g=9.81, n_terms=16, theta_eval=None):
-    """Added mass and damping per unit length of the Lewis form (a1, a3, M_s) at frequencies omega.
+    """Added mass and damping per unit length of a Lewis form at frequencies omega.
 
-    Returns (added_mass (n,3,3), damping (n,3,3), a_inf (3,3), phi (n,3,p) or None): DOFs
-    [sway, heave, roll about the waterline centre], roll = rotation about +x, heave +z, sway +y.
-    theta_eval: Lewis parameters (0 = keel, +pi/2 port waterline, negative = starboard) where the
-    radiation potentials per unit velocity are wanted (for exciting forces by Haskind relations)."""
+    Parameters
+    ----------
+    a1, a3 : float, Lewis coefficients; ms : float, scale factor M_s [m]
+        (:func:`mjship.strip.lewis.lewis_coefficients`).
+    omega : (n,) array, frequencies [rad/s].
+    rho : float [kg/m^3]; g : float [m/s^2].
+    n_terms : int, multipoles per symmetry class.
+    theta_eval : (p,) array or None, Lewis parameters (0 = keel, +pi/2 port waterline,
+        negative = starboard) where the radiation potentials per unit velocity are wanted
+        (for exciting forces by Haskind relations).
+
+    Returns
+    -------
+    added_mass : (n, 3, 3) array; damping : (n, 3, 3) array; a_inf : (3, 3) array
+        DOFs [sway +y, heave +z, roll about +x through the waterline centre], per unit length.
+    phi : (n, 3, p) complex array or None, potentials at ``theta_eval``.
+    """
     omega = np.atleast_1d(np.asarray(omega, float))
     if np.any(~np.isfinite(omega)) or np.any(omega <= 0):
         raise InputError("frequencies must be positive and finite", field="omega", value=omega.tolist())
@@ -101,8 +114,8 @@ def solve_lewis(a1, a3, ms, omega, rho=1025.0, g=9.81, n_terms=16, theta_eval=No
     ds = np.abs(Xp) * 0.25 * np.pi * wg      # arc length weights (M = 1)
     y, z = X.real, -X.imag
     ny, nz = nX.real, -nX.imag
-    modes = np.stack([ny, nz, y * nz - z * ny])
-    sw = np.sqrt(ds)
+    geom = {"a1": a1, "a3": a3, "zeta": zeta, "Xp": Xp, "nX": nX, "y": y, "z": z, "ny": ny,
+            "nz": nz, "modes": np.stack([ny, nz, y * nz - z * ny]), "sw": np.sqrt(ds), "ds": ds}
 
     ev = None
     if theta_eval is not None:
@@ -111,58 +124,9 @@ def solve_lewis(a1, a3, ms, omega, rho=1025.0, g=9.81, n_terms=16, theta_eval=No
         zeta_e, Xe, Xpe, nXe = _half_contour(a1, a3, 0.5 * np.pi - np.abs(te))
         ev = (zeta_e, Xe.real, -Xe.imag, side, Xpe, nXe)
 
-    def fit(K, infinite, pts=None):
-        """Heave and antisymmetric (sway, roll) potentials for all K (array) at once: weighted
-        least squares by batched QR. Returns per kind (coefficients (nK, m, r), phi on the Gauss
-        points (nK, q, r)) and, with pts, phi at those points."""
-        K = np.atleast_1d(K)
-        out = {}
-        for kind, orders in (("heave", 2 * np.arange(1, n_terms + 1)),
-                             ("anti", 2 * np.arange(1, n_terms + 1) + 1)):
-            if infinite:
-                orders = orders - 1
-            P0, P1, N0, N1 = _multipole_parts(zeta, Xp, nX, a1, a3, orders, infinite)
-            Kc = K[:, None, None]
-            cols_dn = (N0 + Kc * N1).astype(complex)                  # (nK, q, m)
-            cols_phi = (P0 + Kc * P1).astype(complex)
-            if not infinite:
-                (G, Gy, Gz), (D, Dy, Dz) = _source_terms(y[None], z[None], K[:, None])
-                if kind == "heave":
-                    s_phi, s_dn = G, Gy * ny + Gz * nz
-                else:
-                    s_phi, s_dn = D, Dy * ny + Dz * nz
-                cols_dn = np.concatenate([s_dn[..., None], cols_dn], axis=2)
-                cols_phi = np.concatenate([s_phi[..., None], cols_phi], axis=2)
-            rhs = (modes[[1]] if kind == "heave" else modes[[0, 2]]).T * sw[:, None]   # (q, r)
-            Aw = cols_dn * sw[None, :, None]
-            scale = np.linalg.norm(Aw, axis=1, keepdims=True)
-            Qm, R = np.linalg.qr(Aw / scale)
-            coef = np.linalg.solve(R, np.conj(np.swapaxes(Qm, 1, 2)) @ rhs) / np.swapaxes(scale, 1, 2)
-            res = {"orders": orders, "coef": coef, "phi": cols_phi @ coef}
-            if pts is not None:
-                zeta_e, ye, ze, side, Xpe, nXe = pts
-                E0, E1, _, _ = _multipole_parts(zeta_e, Xpe, nXe, a1, a3, orders, infinite)
-                ecol = (E0 + Kc * E1).astype(complex)
-                if not infinite:
-                    (Ge, *_), (De, *_) = _source_terms(ye[None], ze[None], K[:, None])
-                    ecol = np.concatenate([(Ge if kind == "heave" else De)[..., None], ecol], axis=2)
-                res["eval"] = ecol @ coef
-            out[kind] = res
-        return out
-
-    def forces(out):
-        """F[i, k, j] = int phi_j n_k ds over the whole contour (twice the port half)."""
-        phi = np.zeros((len(out["heave"]["phi"]), 3, _NQ), complex)
-        phi[:, 1] = out["heave"]["phi"][..., 0]
-        phi[:, 0], phi[:, 2] = out["anti"]["phi"][..., 0], out["anti"]["phi"][..., 1]
-        F = 2 * np.einsum("kq,ijq->ikj", modes * ds, phi)
-        F[:, 1, [0, 2]] = 0.0                    # symmetry: no heave-sway/roll coupling
-        F[:, [0, 2], 1] = 0.0
-        return F
-
     Kt = omega ** 2 / g * ms                  # K M: the frequency parameter in M = 1 units
-    out = fit(Kt, False, ev)
-    F = forces(out)
+    out = _fit_multipoles(geom, Kt, False, n_terms, ev)
+    F = _contour_forces(geom, out)
     A = -rho * F.real
     B = -rho * omega[:, None, None] * F.imag
     phis = None
@@ -172,9 +136,63 @@ def solve_lewis(a1, a3, ms, omega, rho=1025.0, g=9.81, n_terms=16, theta_eval=No
         phis[:, 1] = out["heave"]["eval"][..., 0]
         phis[:, 0] = out["anti"]["eval"][..., 0] * side
         phis[:, 2] = out["anti"]["eval"][..., 1] * side
-    a_inf = -rho * forces(fit(np.array([1.0]), True))[0].real
+    a_inf = -rho * _contour_forces(geom, _fit_multipoles(geom, np.array([1.0]), True,
+                                                         n_terms))[0].real
     # back to physical size: phi ~ M (unit velocity), forces ~ M^2, moments M^3, roll-roll M^4
     powers = np.array([[2, 2, 3], [2, 2, 3], [3, 3, 4]])
     scale = ms ** powers
     return A * scale, B * scale, a_inf * scale, (phis * np.array([ms, ms, ms ** 2])[None, :, None]
                                                   if phis is not None else None)
+
+
+def _fit_multipoles(geom, K, infinite, n_terms, pts=None):
+    """Heave and antisymmetric (sway, roll) potentials for all K (array) at once: weighted
+    least squares by batched QR on the Gauss points of ``geom`` (M = 1 units). Returns per kind
+    (coefficients (nK, m, r), phi on the Gauss points (nK, q, r)) and, with pts, phi there."""
+    zeta, Xp, nX, a1, a3 = geom["zeta"], geom["Xp"], geom["nX"], geom["a1"], geom["a3"]
+    y, z, ny, nz, modes, sw = (geom[k] for k in ("y", "z", "ny", "nz", "modes", "sw"))
+    K = np.atleast_1d(K)
+    out = {}
+    for kind, orders in (("heave", 2 * np.arange(1, n_terms + 1)),
+                         ("anti", 2 * np.arange(1, n_terms + 1) + 1)):
+        if infinite:
+            orders = orders - 1
+        P0, P1, N0, N1 = _multipole_parts(zeta, Xp, nX, a1, a3, orders, infinite)
+        Kc = K[:, None, None]
+        cols_dn = (N0 + Kc * N1).astype(complex)                  # (nK, q, m)
+        cols_phi = (P0 + Kc * P1).astype(complex)
+        if not infinite:
+            (G, Gy, Gz), (D, Dy, Dz) = _source_terms(y[None], z[None], K[:, None])
+            if kind == "heave":
+                s_phi, s_dn = G, Gy * ny + Gz * nz
+            else:
+                s_phi, s_dn = D, Dy * ny + Dz * nz
+            cols_dn = np.concatenate([s_dn[..., None], cols_dn], axis=2)
+            cols_phi = np.concatenate([s_phi[..., None], cols_phi], axis=2)
+        rhs = (modes[[1]] if kind == "heave" else modes[[0, 2]]).T * sw[:, None]   # (q, r)
+        Aw = cols_dn * sw[None, :, None]
+        scale = np.linalg.norm(Aw, axis=1, keepdims=True)
+        Qm, R = np.linalg.qr(Aw / scale)
+        coef = np.linalg.solve(R, np.conj(np.swapaxes(Qm, 1, 2)) @ rhs) / np.swapaxes(scale, 1, 2)
+        res = {"orders": orders, "coef": coef, "phi": cols_phi @ coef}
+        if pts is not None:
+            zeta_e, ye, ze, side, Xpe, nXe = pts
+            E0, E1, _, _ = _multipole_parts(zeta_e, Xpe, nXe, a1, a3, orders, infinite)
+            ecol = (E0 + Kc * E1).astype(complex)
+            if not infinite:
+                (Ge, *_), (De, *_) = _source_terms(ye[None], ze[None], K[:, None])
+                ecol = np.concatenate([(Ge if kind == "heave" else De)[..., None], ecol], axis=2)
+            res["eval"] = ecol @ coef
+        out[kind] = res
+    return out
+
+
+def _contour_forces(geom, out):
+    """F[i, k, j] = int phi_j n_k ds over the whole contour (twice the port half)."""
+    phi = np.zeros((len(out["heave"]["phi"]), 3, _NQ), complex)
+    phi[:, 1] = out["heave"]["phi"][..., 0]
+    phi[:, 0], phi[:, 2] = out["anti"]["phi"][..., 0], out["anti"]["phi"][..., 1]
+    F = 2 * np.einsum("kq,ijq->ikj", geom["modes"] * geom["ds"], phi)
+    F[:, 1, [0, 2]] = 0.0                    # symmetry: no heave-sway/roll coupling
+    F[:, [0, 2], 1] = 0.0
+    return F
