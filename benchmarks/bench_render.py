@@ -46,8 +46,9 @@ def _stages(ship, ds, times, width, height):
     import mujoco
 
     from mjship import render
+    from mjship.io.records import sea_from_record
 
-    sea = render.sea_from_record(ds)
+    sea = sea_from_record(ds)
     half, n = render._sea_patch_geometry(ship, sea, render.SEA_RESOLUTION)
     rng = render._sea_amplitude_bound(sea)
     model = render.build_visual_model(ship, half, n, rng)

@@ -69,7 +69,7 @@ def strip_job(method, grid, n_panels):
 
 
 def capytaine_job():
-    from mjship.capytaine_peer import run_capytaine
+    from mjship.io.capytaine import run_capytaine
     from mjship.geometry.hulls import wigley
     mesh = wigley(L, B, T, D, n_x=21, n_z=10)     # 800 immersed triangles
     m = 1025.0 * 4 / 9 * L * B * T

@@ -25,7 +25,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mjship import timedomain as td  # noqa: E402
+from mjship.cases import timedomain as td  # noqa: E402
 from mjship.geometry import hulls  # noqa: E402
 from mjship.hydrodb import load_hydrodb  # noqa: E402
 from mjship.sim.scenario import Scenario  # noqa: E402

@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
+from mjship.io.records import load_record, sea_from_record
 
 _UNITS = ("m", "m", "m", "deg", "deg", "deg")
 _FORCE_UNITS = ("N", "N", "N", "N m", "N m", "N m")
@@ -158,8 +159,7 @@ def plot_record(ds, outdir, prefix=""):
     at the ship (when the record has a sea) and each plugin's recorded outputs.
     Returns the list of PNG paths."""
     if isinstance(ds, (str, Path)):
-        import xarray as xr
-        ds = xr.load_dataset(ds)
+        ds = load_record(ds)
     if "time" not in ds.coords or ds.sizes.get("time", 0) < 2:
         raise InputError("the record needs at least two time steps to plot", field="time",
                          value=ds.sizes.get("time", 0))
@@ -167,7 +167,6 @@ def plot_record(ds, outdir, prefix=""):
     paths = [plot_motions(ds, out / f"{prefix}motions.png")]
     if "force" in ds and ds.sizes.get("plugin", 0):
         paths.append(plot_forces(ds, out / f"{prefix}forces.png"))
-    from mjship.render import sea_from_record
     sea = sea_from_record(ds)
     if sea is not None:
         paths.append(plot_wave_elevation(ds, sea, out / f"{prefix}waves.png"))

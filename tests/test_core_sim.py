@@ -210,7 +210,7 @@ def test_scenario_errors_name_field():
 
 
 def test_record_roundtrip(tmp_path):
-    from mjship.sim.recorder import save
+    from mjship.io.records import save_record as save
     import xarray as xr
 
     sc = scenario("duration = 1.0\ndt = 0.01\nrecord_dt = 0.1\n[initial]\nheel_deg = 5\n", SPRING)

@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from mjship.flooding.analysis import heel_metrics, reference_rows
+from mjship.cases.flooding_pontoon import reference_rows
+from mjship.flooding.analysis import heel_metrics
 
 
 def test_heel_metrics_of_a_triangle():

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from mjship.errors import InputError
+from mjship.io.records import sea_from_record
 
 render = pytest.importorskip("mjship.render")
 
@@ -137,7 +138,7 @@ def test_heightfield_carries_the_record_sea(record, ship):
     a k^2 h^2 / 8 for node spacing h along the wave (h sqrt(2) across the triangles' diagonal)."""
     import mujoco
 
-    sea = render.sea_from_record(record)
+    sea = sea_from_record(record)
     half, n = render._sea_patch_geometry(ship, sea, 121)
     rng = render._sea_amplitude_bound(sea)
     model = render.build_visual_model(ship, half, n, rng)
@@ -183,7 +184,7 @@ def test_calm_water_is_flat_at_zero(record_factory, ship):
     import mujoco
 
     ds = record_factory(waves=False)
-    assert render.sea_from_record(ds) is None
+    assert sea_from_record(ds) is None
     half, n = render._sea_patch_geometry(ship, None, 121)
     model = render.build_visual_model(ship, half, n, 0.0)
     data = mujoco.MjData(model)
@@ -259,7 +260,7 @@ def test_render_and_plot_commands(tmp_path, record):
     import imageio.v3 as iio
 
     from mjship.cli import main
-    from mjship.sim.recorder import save
+    from mjship.io.records import save_record as save
 
     nc = save(record, tmp_path / "run.nc")
     gif = tmp_path / "run.gif"

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from mjship.errors import InputError
-from mjship.rolldamping.decay import analyse, read_record, synthetic_decay
+from mjship.io.records import read_motion as read_record
+from mjship.rolldamping.decay import analyse, synthetic_decay
 from mjship.rolldamping.equivalent import RollDampingHook, equivalent_linear
 
 

@@ -1,9 +1,9 @@
 """Frequency domain (mjship.frequency with the equivalent-linear hook) against the time domain
 (MuJoCo run with the roll_damping plugin) for harmonic roll excitation near resonance
-(mjship.rolldamping.harmonic)."""
+(mjship.cases.harmonic_roll)."""
 import numpy as np
 
-from mjship.rolldamping.harmonic import frequency_domain_roll, roll_model, time_domain_roll
+from mjship.cases.harmonic_roll import frequency_domain_roll, roll_model, time_domain_roll
 
 
 def test_frequency_vs_time_domain_near_resonance():

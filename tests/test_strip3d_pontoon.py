@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mjship.commands.rao import critical_roll_damping
+from mjship.rolldamping.equivalent import critical_roll_damping
 from mjship.frequency import solve_rao
 from mjship.ship import Ship
 from mjship.strip.strip3d import box_model

@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mjship import timedomain as td
+from mjship import postpro
+from mjship.cases import timedomain as td
 from mjship.errors import InputError
 from mjship.sim.scenario import Scenario
 from mjship.sim.simulation import simulate
@@ -30,14 +31,14 @@ def setup():
 
 
 run = td.run_pontoon_fk
-_drift_acceleration = td.drift_acceleration
+_drift_acceleration = postpro.drift_acceleration
 
 
 def test_small_waves_converge_to_linear(setup):
     X = {}
     for exc in ("wave_excitation", "froude_krylov"):
         rec, sim = run(setup, exc, 0.005, 35.0)
-        X[exc], _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+        X[exc], _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
     ratio = np.abs(X["froude_krylov"][:3]) / np.abs(X["wave_excitation"][:3] + 1e-300)
     # the mesh integral of the pressure vs Capytaine's panel Froude-Krylov force: 2 %
     assert ratio[1] == pytest.approx(1.0, abs=0.02)   # sway

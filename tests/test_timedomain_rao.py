@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mjship import timedomain as td
+from mjship import postpro
+from mjship.cases import timedomain as td
 from mjship.errors import InputError
 from mjship.geometry import hulls
 from mjship.hydrodb import load_hydrodb
@@ -43,7 +44,7 @@ def test_harmonic_fit_recovers_amplitude_phase_with_drift():
     w = 1.3
     X = 0.7 * np.exp(1j * 0.4)
     x = 0.2 + 0.05 * t + (X * np.exp(-1j * w * t)).real
-    Xf, rel = td.harmonic_fit(t, x, w, n_periods=5)
+    Xf, rel = postpro.harmonic_fit(t, x, w, n_periods=5)
     assert Xf == pytest.approx(X, rel=1e-9)
     assert rel < 1e-9
 
@@ -63,7 +64,7 @@ def test_rao_sway_roll_beam_seas(setup):
                  "ramp": 3 * T}
         rec, sim = run(setup, dict(duration=float(max(60, 20 * T) + 10 * T), dt=0.01,
                                    waves=waves))
-        X, _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+        X, _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
         dev = np.abs(np.abs(X) - np.abs(rao_fd[i])) / np.abs(rao_fd[i])
         assert dev[1] < 0.03, (w, "sway", dev[1])
         assert dev[3] < 0.03, (w, "roll", dev[3])

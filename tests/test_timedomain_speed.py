@@ -5,7 +5,8 @@ mjship.strip.strip3d): Wigley hull, head seas, Fn 0.2.
 import numpy as np
 import pytest
 
-from mjship import timedomain as td
+from mjship import postpro
+from mjship.cases import timedomain as td
 from mjship.geometry import hulls
 from mjship.hydrodb import matrix, save_hydrodb
 from mjship.plugins.radiation import STF_L
@@ -80,6 +81,6 @@ def test_regular_waves_at_speed(wigley):
         txt = td.scenario_text("wigley.toml", path, float(max(60, 20 * Te) + 10 * Te), 0.01,
                                waves, stiffness=C, damping=Bx, dofs=["Heave", "Pitch"])
         rec, sim = simulate(Scenario.from_toml_text(txt, file="x.toml"), ship=ship)
-        X, _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+        X, _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
         for k in (2, 4):
             assert abs(abs(X[k]) / abs(rao[i][k]) - 1) < 0.01, (OMEGA[i], k)

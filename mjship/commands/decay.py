@@ -19,7 +19,8 @@ def add_parser(sub):
 
 
 def run(args):
-    from mjship.rolldamping.decay import analyse, read_record
+    from mjship.io.records import read_motion as read_record
+    from mjship.rolldamping.decay import analyse
 
     t, phi = read_record(args.record)
     a = analyse(t, phi, cubic=args.cubic)

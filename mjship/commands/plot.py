@@ -12,7 +12,7 @@ def add_parser(sub):
 
 
 def run(args):
-    import xarray as xr
+    from mjship.io.records import load_record
 
     from mjship.errors import InputError
     from mjship.plots import plot_record
@@ -21,6 +21,6 @@ def run(args):
     if not src.exists():
         raise InputError("record file not found", file=str(src))
     out = Path(args.out) if args.out else src.with_name(src.stem + "_plots")
-    for p in plot_record(xr.load_dataset(src), out):
+    for p in plot_record(load_record(src), out):
         print(f"plot: {p}")
     return 0

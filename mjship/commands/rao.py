@@ -22,27 +22,9 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def critical_roll_damping(db, kappa):
-    """B44 = 2 kappa sqrt((I44 + A44(w_n)) C44), w_n from w_n^2 = C44 / (I44 + A44(w_n))
-    (fixed point on the zero-speed roll added inertia; seed 002 sect. 3.3 with kappa the
-    non-dimensional damping coefficient)."""
-    from mjship.hydrodb import matrix
-    I44 = float(db["inertia_matrix"].sel(influenced_dof="Roll", radiating_dof="Roll"))
-    C44 = float(db["hydrostatic_stiffness"].sel(influenced_dof="Roll", radiating_dof="Roll"))
-    ds = db.isel(forward_speed=0) if "forward_speed" in db.dims else db
-    a = matrix(ds, "added_mass")
-    a44 = a[..., 3, 3] if a.ndim == 3 else a[:, 0, 3, 3]
-    w = ds["omega"].values
-    wn = np.sqrt(C44 / I44)
-    for _ in range(50):
-        wn = np.sqrt(C44 / (I44 + np.interp(wn, w, a44)))
-    B = np.zeros((6, 6))
-    B[3, 3] = 2 * kappa * np.sqrt((I44 + np.interp(wn, w, a44)) * C44)
-    return B, wn
-
-
 def run(args):
     from mjship.frequency import solve_rao
+    from mjship.rolldamping.equivalent import critical_roll_damping
     from mjship.hydrodb import load_hydrodb, separate_complex_values
 
     u, b = speeds(args.speed), headings(args.heading)

@@ -27,7 +27,7 @@ def add_parser(sub):
 
 
 def run(args):
-    import xarray as xr
+    from mjship.io.records import load_record
 
     from mjship.errors import InputError
     from mjship.render import render_record
@@ -36,7 +36,7 @@ def run(args):
     if not src.exists():
         raise InputError("record file not found", file=str(src))
     out = Path(args.out) if args.out else src.with_suffix(".mp4")
-    ds = xr.load_dataset(src)
+    ds = load_record(src)
     path = render_record(ds, out, width=args.width, height=args.height, fps=args.fps,
                          camera=args.camera, speedup=args.speedup, progress=not args.quiet,
                          t_start=args.start, t_end=args.end, elevation=args.elevation,

@@ -50,7 +50,7 @@ def curves_from_record(ds, times, heels_rad):
 
 
 def run(args):
-    import xarray as xr
+    from mjship.io.records import load_record
 
     try:
         a, b, c = (float(v) for v in args.heel.split(":"))
@@ -58,7 +58,7 @@ def run(args):
         raise InputError("must be start:stop:step in degrees", field="--heel",
                          value=args.heel) from None
     heels = np.radians(np.arange(a, b + 0.5 * c, c))
-    ds = xr.load_dataset(args.record)
+    ds = load_record(args.record)
     res = curves_from_record(ds, args.times, heels)
     if args.json:
         print(json.dumps({f"{t:g}": {"heel_deg": np.degrees(r.heel).tolist(), "gz": r.gz.tolist(),

@@ -26,7 +26,7 @@ def add_parser(sub):
 
 
 def run(args):
-    from mjship.sim.recorder import save
+    from mjship.io.records import save_record as save
     from mjship.sim.simulation import Simulation
     from mjship.sim.scenario import Scenario
 

@@ -29,7 +29,6 @@ the logarithmic decrement over a full cycle delta_n = ln(phi_n / phi_{n+2}).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.interpolate import CubicSpline
@@ -147,40 +146,6 @@ def analyse(t, phi, cubic=False, min_amplitude=None, direct=True):
             w_dir = float(np.sqrt(max(coef[-1], 0.0)))
     return DecayAnalysis(omega0, tp, pk, phim, dphi, ext, tuple(b_ext), b_dir, w_dir,
                          pk[1:-1], zeta, cubic)
-
-
-def read_record(path, dof="Roll"):
-    """(t, phi) from an mjship netCDF record (variable ``displacement`` or ``position`` at dof
-    "Roll", radians) or a CSV with a header naming columns ``time`` and ``roll`` [rad] or
-    ``roll_deg`` [deg]."""
-    path = Path(path)
-    if not path.exists():
-        raise InputError("no such file", file=str(path))
-    if path.suffix.lower() in (".nc", ".nc4", ".netcdf"):
-        import xarray as xr
-        with xr.open_dataset(path) as ds:
-            var = "displacement" if "displacement" in ds else "position"
-            if var not in ds:
-                raise InputError("record has no displacement/position variable", file=str(path), field=var)
-            t = np.asarray(ds["time"].values, float)
-            phi = np.asarray(ds[var].sel(dof=dof).values, float)
-        return t, phi
-    import csv
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(r for r in fh if r.strip() and not r.lstrip().startswith("#")))
-    if len(rows) < 2:
-        raise InputError("needs a header and data rows", file=str(path))
-    head = [h.strip().lower() for h in rows[0]]
-    if "time" not in head or not ({"roll", "roll_deg"} & set(head)):
-        raise InputError("header must name 'time' and 'roll' or 'roll_deg'", file=str(path),
-                         field="header", value=rows[0])
-    try:
-        data = np.array([[float(v) for v in r] for r in rows[1:]])
-    except ValueError as exc:
-        raise InputError(f"non-numeric value ({exc})", file=str(path)) from None
-    t = data[:, head.index("time")]
-    phi = data[:, head.index("roll")] if "roll" in head else np.radians(data[:, head.index("roll_deg")])
-    return t, phi
 
 
 def synthetic_decay(b1, b2, omega0, phi0, duration, b3=0.0, dt=None, rtol=1e-11, atol=1e-13):

@@ -100,3 +100,35 @@ def from_ikeda(hull, keels=None, speed=0.0, wave_damping=0.0, include_wave=False
         return r.total if include_wave else r.viscous
 
     return RollDampingHook(function=f)
+
+
+def critical_roll_damping(db, kappa):
+    """Roll damping as a fraction of critical: B44 = 2 kappa sqrt((I44 + A44(w_n)) C44).
+
+    w_n solves w_n^2 = C44 / (I44 + A44(w_n)) (fixed point on the zero-speed roll added inertia;
+    Vredeveldt & Journee 1993 sect. 3.3, kappa their non-dimensional damping coefficient).
+
+    Parameters
+    ----------
+    db : xarray.Dataset
+        HydroDB with ``inertia_matrix``, ``hydrostatic_stiffness`` and ``added_mass``.
+    kappa : float
+        Fraction of critical damping.
+
+    Returns
+    -------
+    (B, w_n) : 6x6 damping matrix [N m s/rad in B[3, 3]], natural roll frequency [rad/s]
+    """
+    from mjship.hydrodb import matrix
+    I44 = float(db["inertia_matrix"].sel(influenced_dof="Roll", radiating_dof="Roll"))
+    C44 = float(db["hydrostatic_stiffness"].sel(influenced_dof="Roll", radiating_dof="Roll"))
+    ds = db.isel(forward_speed=0) if "forward_speed" in db.dims else db
+    a = matrix(ds, "added_mass")
+    a44 = a[..., 3, 3] if a.ndim == 3 else a[:, 0, 3, 3]
+    w = ds["omega"].values
+    wn = np.sqrt(C44 / I44)
+    for _ in range(50):
+        wn = np.sqrt(C44 / (I44 + np.interp(wn, w, a44)))
+    B = np.zeros((6, 6))
+    B[3, 3] = 2 * kappa * np.sqrt((I44 + np.interp(wn, w, a44)) * C44)
+    return B, wn

@@ -1,27 +1,30 @@
-"""Recording a run into an xarray Dataset (written as netCDF).
+"""Recording a run: preallocated arrays filled in place each recorded step.
 
-Preallocated arrays filled in place each recorded step; the Dataset is assembled once, so a run
-that stops early (capsize, divergence, an error) still yields everything up to that instant.
+The Dataset is assembled once (:func:`mjship.io.records.make_record`, the one place that knows
+the record's format), so a run that stops early (capsize, divergence, an error, an interrupt)
+still yields everything up to that instant.
 """
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 
-from mjship import conventions
-from mjship.conventions import DOF_NAMES
-
-CONVENTIONS = (
-    "earth frame: z up, z=0 calm free surface, x along the mean course; body frame: hull axes "
-    "(x forward, y port, z up) at G; position = G in the earth frame [m] and Euler angles roll, "
-    "pitch, yaw [rad] in yaw-pitch-roll order R = Rz Ry Rx; velocity = earth-frame velocity of G "
-    "[m/s] and body-frame angular velocity [rad/s]; force = plugin force [N] in the earth frame "
-    "and moment [N m] about G in the earth frame; complex amplitudes x = Re(X exp(-i omega t)); "
-    "wave direction 0 = towards +x (as Capytaine)")
+from mjship.io.records import make_record
 
 
 class Recorder:
-    def __init__(self, n_max, plugin_names):
+    """Arrays of one run's recorded instants.
+
+    Parameters
+    ----------
+    n_max : int
+        Most instants to keep (later ones are dropped).
+    plugin_names : list of str
+        Labels of the plugins whose forces are recorded, in order.
+    units : dict, optional
+        Units of the plugins' outputs (``"<plugin>_<name>" -> unit``).
+    """
+
+    def __init__(self, n_max, plugin_names, units=None):
         self.n = 0
         self.time = np.empty(n_max)
         self.qpos = np.empty((n_max, 7))
@@ -29,8 +32,11 @@ class Recorder:
         self.force = np.empty((n_max, len(plugin_names), 6))
         self.plugin_names = list(plugin_names)
         self.outputs = {}
+        self.units = dict(units or {})
 
     def record(self, t, qpos, qvel, forces, outputs):
+        """Store one instant: time [s], free-joint qpos (7) and qvel (6), plugin forces
+        (n_plugins, 6) and a dict of output values."""
         i = self.n
         if i >= self.time.size:
             return
@@ -46,47 +52,8 @@ class Recorder:
         self.n = i + 1
 
     def dataset(self, z_equilibrium=0.0, trim=0.0, attrs=None, sea=None):
+        """The record so far as an xarray Dataset (see :mod:`mjship.io.records`)."""
         n = self.n
-        q = self.qpos[:n, 3:7]
-        w, x, y, z = q.T
-        # Euler angles of R = Rz(yaw) Ry(pitch) Rx(roll) from the unit quaternion
-        roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-        pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
-        yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-        pos = np.column_stack([self.qpos[:n, :3], roll, pitch, yaw])
-        disp = pos.copy()
-        disp[:, 2] -= z_equilibrium
-        disp[:, 4] -= trim
-        t = self.time[:n]
-        ds = xr.Dataset(
-            {
-                "position": (("time", "dof"), pos, {"units": "m (translations), rad (rotations)",
-                                                     "long_name": "position of G and Euler angles"}),
-                "displacement": (("time", "dof"), disp,
-                                 {"units": "m, rad", "long_name": "position relative to the "
-                                  "calm-water equilibrium"}),
-                "velocity": (("time", "dof"), self.qvel[:n].copy(),
-                             {"units": "m/s, rad/s", "long_name": "earth-frame velocity of G, "
-                              "body-frame angular velocity"}),
-                "quaternion": (("time", "quat"), q.copy(), {"long_name": "body-to-earth rotation"}),
-                "force": (("time", "plugin", "dof"), self.force[:n].copy(),
-                          {"units": "N, N m", "long_name": "plugin force (earth frame) and moment "
-                           "about G (earth frame)"}),
-            },
-            coords={"time": ("time", t, {"units": "s"}), "dof": list(DOF_NAMES),
-                    "plugin": self.plugin_names, "quat": ["w", "x", "y", "z"]},
-        )
-        for key, arr in self.outputs.items():
-            ds[f"out_{key}"] = ("time", arr[:n].copy())
-        if sea is not None:
-            ds = ds.merge(sea.to_dataset())
-        ds.attrs.update({"conventions": CONVENTIONS, "g": conventions.G,
-                         "z_equilibrium": z_equilibrium, "trim_equilibrium": trim})
-        ds.attrs.update(attrs or {})
-        return ds
-
-
-def save(ds, path):
-    """netCDF via h5netcdf (handles the string attributes the record carries)."""
-    ds.to_netcdf(path, engine="h5netcdf")
-    return path
+        return make_record(self.time[:n], self.qpos[:n], self.qvel[:n], self.force[:n],
+                           self.plugin_names, {k: a[:n] for k, a in self.outputs.items()},
+                           self.units, z_equilibrium, trim, attrs, sea)

@@ -138,7 +138,7 @@ def sloshing(outdir):
 @check("flooding_pontoon_table_6_2", reference="Vredeveldt & Journee 1993, Table 6.2 (measured M, "
        "DYNING C)", issue=7, slow=True)
 def pontoon(outdir):
-    from mjship.flooding.analysis import run_scenario, table_6_2
+    from mjship.cases.flooding_pontoon import run_scenario, table_6_2
 
     rows, cache = table_6_2()
     _, vent = run_scenario("pontoon_flooding_vented.toml")

@@ -82,7 +82,7 @@ def decay_recovery(outdir):
 
 @check("rolldamping_frequency_vs_time_domain", reference="harmonic balance vs MuJoCo run", issue=6, slow=True)
 def frequency_vs_time(outdir):
-    from mjship.rolldamping import harmonic as H
+    from mjship.cases import harmonic_roll as H
 
     ship, C, wn = H.roll_model()
     out = []
@@ -103,7 +103,7 @@ def frigate_pair(outdir):
     tumblehome rolls more than the flared hull near resonance ("nearly double" at the peak),
     and keel damping lowers roll by a clear margin ("about one third larger without")."""
     from pathlib import Path
-    from mjship.rolldamping import frigates as F
+    from mjship.cases import frigates as F
     outdir = Path(outdir)
     hdb = outdir / "frigate_hydrodb.nc"
     if not hdb.exists():

@@ -58,7 +58,7 @@ def _mass_matrix(ship):
 @check("strip_wigley_vs_capytaine", reference="Capytaine 3.0 BEM (3-D, zero speed)", issue=4,
        slow=True)
 def wigley_vs_capytaine(outdir):
-    from mjship.capytaine_peer import run_capytaine
+    from mjship.io.capytaine import run_capytaine
     from mjship.frequency import solve_rao
     from mjship.geometry.hulls import wigley
     from mjship.strip.strip3d import wigley_model
@@ -162,7 +162,7 @@ def roll_upper_bound(db, extra_damping, sway_amplitude, length):
 @check("strip_dyning_pontoon_table_6_1", reference="Vredeveldt & Journee 1993 (seed 002) Table "
        "6.1, SEAWAY strip theory; Haskind/STF and Capytaine beside it", issue=4, slow=True)
 def dyning_pontoon(outdir):
-    from mjship.commands.rao import critical_roll_damping
+    from mjship.rolldamping.equivalent import critical_roll_damping
     from mjship.frequency import solve_rao
     from mjship.strip.strip3d import box_model
 
@@ -298,7 +298,7 @@ def dyning_pontoon(outdir):
 
 def _pontoon_capytaine(ship, w, Bx):
     try:
-        from mjship.capytaine_peer import run_capytaine
+        from mjship.io.capytaine import run_capytaine
     except ImportError:
         return None
     from mjship.frequency import solve_rao

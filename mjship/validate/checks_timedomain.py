@@ -35,7 +35,7 @@ def _model(path, dofs=None):
 
 
 def _pontoon():
-    from mjship import timedomain as td
+    from mjship.cases import timedomain as td
     from mjship.geometry import hulls
     ds = _db(PONTOON_DB)
     C = ds["hydrostatic_stiffness"].transpose("influenced_dof", "radiating_dof").values
@@ -53,7 +53,7 @@ def _wigley():
     holds heave and pitch; surge is held in the frequency domain too (its rows removed and a
     large damping), and sway, roll and yaw, not excited in head seas, get linear damping so that
     no free-floating drift or gyroscopic roll-yaw growth (see the report) disturbs the run."""
-    from mjship import timedomain as td
+    from mjship.cases import timedomain as td
     from mjship.geometry import hulls
     ds = _db(WIGLEY_DB).copy()
     for v in ("added_mass", "radiation_damping"):
@@ -134,7 +134,8 @@ def state_space_fit(outdir):
 
 def _rao_runs(setup, path, heading, dofs, indices, wave_dofs=None, form="statespace",
               fd_extra=None, radiation_params=None):
-    from mjship import timedomain as td
+    from mjship import postpro
+    from mjship.cases import timedomain as td
     from mjship.sim.scenario import Scenario
     from mjship.sim.simulation import simulate
     ds, C, ship, Bx = setup
@@ -155,7 +156,7 @@ def _rao_runs(setup, path, heading, dofs, indices, wave_dofs=None, form="statesp
                                radiation_params=radiation_params)
         rec, sim = simulate(Scenario.from_toml_text(txt, file=str(DATA / "validate.toml")),
                             ship=ship)
-        X, _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+        X, _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
         res.append((w, X, rao_fd[i]))
     return res
 
@@ -217,7 +218,7 @@ def irregular_run(duration=10800.0, n_components=100, form="statespace", dt=0.02
     heave, roll and pitch against sum |RAO(omega_c)|^2 a_c^2 / 2 of the same components
     (frequency-domain RAO of the database linearly interpolated to the component frequencies,
     the same interpolation the excitation plugin uses). Returns (results, simulation)."""
-    from mjship import timedomain as td
+    from mjship.cases import timedomain as td
     from mjship.sim.scenario import Scenario
     from mjship.sim.simulation import simulate
     from mjship.waves import sea_from_config
@@ -267,18 +268,19 @@ def irregular_run(duration=10800.0, n_components=100, form="statespace", dt=0.02
        "pressure on the instantaneous wetted hull; Maruo (1960) drift direction", issue=5,
        slow=True)
 def froude_krylov(outdir):
-    from mjship import timedomain as td
+    from mjship import postpro
+    from mjship.cases import timedomain as td
     setup = td.pontoon_fk_case()   # the same runs as tests/test_timedomain_froude_krylov.py
     X = {}
     for exc in ("wave_excitation", "froude_krylov"):
         rec, sim = td.run_pontoon_fk(setup, exc, 0.005, 35.0)
-        X[exc], _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+        X[exc], _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
     r = np.abs(X["froude_krylov"][1:3]) / np.abs(X["wave_excitation"][1:3])
     dev = float(np.abs(r - 1).max())
     acc = {}
     for a in (0.075, 0.15):
         rec, _ = td.run_pontoon_fk(setup, "froude_krylov", a, 25.0)
-        acc[a] = td.drift_acceleration(rec, 8.0)
+        acc[a] = postpro.drift_acceleration(rec, 8.0)
     q = acc[0.15] / acc[0.075]
     return [CheckResult("small waves (a = 5 mm): body-nonlinear / linear sway and heave", dev,
                         0.02, dev <= 0.02, f"ratios {r.round(4).tolist()} at omega = {td.PONTOON_FK_OMEGA}"),
@@ -294,7 +296,8 @@ def froude_krylov(outdir):
 def rao_wigley_speed(outdir):
     import tempfile
 
-    from mjship import timedomain as td
+    from mjship import postpro
+    from mjship.cases import timedomain as td
     from mjship.frequency import solve_rao
     from mjship.geometry import hulls
     from mjship.hydrodb import save_hydrodb
@@ -337,7 +340,7 @@ def rao_wigley_speed(outdir):
                                    damping=Bx, dofs=["Heave", "Pitch"])
             rec, sim = simulate(Scenario.from_toml_text(txt, file=str(DATA / "v.toml")),
                                 ship=ship)
-            X, _ = td.rao_from_record(rec, sim.sea, n_periods=5)
+            X, _ = postpro.rao_from_record(rec, sim.sea, n_periods=5)
             res.append((float(we[i]), X, rao[i]))
         out += _rao_results(f"Wigley strip theory head seas {label} (omega_e)", res,
                             ((2, "heave"), (4, "pitch")))

@@ -1,4 +1,4 @@
-"""Frequency domain against time domain for a nonlinearly damped roll (issue 6): the box barge
+"""Frequency domain against time domain for a nonlinearly damped roll: the box barge
 under a harmonic roll moment M0 cos(omega t), with linear + quadratic roll damping B1 p + B2 |p| p.
 Frequency domain: mjship.frequency.solve_rao iterating Himeno's equivalent linear damping
 (eq. 15; :class:`mjship.rolldamping.equivalent.RollDampingHook`). Time domain: MuJoCo with the
@@ -30,6 +30,8 @@ def roll_model():
 
 
 def frequency_domain_roll(ship, C, omegas):
+    """Roll amplitude [rad] per unit moment M0 at each of omegas [rad/s] from the equivalent-linear
+    frequency-domain solution (Himeno 1981 eq. 15 iterated in mjship.frequency.solve_rao)."""
     from mjship.frequency import solve_rao
     M = np.zeros((6, 6))
     M[:3, :3] = ship.mass * np.eye(3)
@@ -55,6 +57,7 @@ def frequency_domain_roll(ship, C, omegas):
 
 
 def time_domain_roll(omega, C):
+    """Steady roll amplitude [rad] of the MuJoCo run under M0 cos(omega t) (last five periods)."""
     from mjship.sim.scenario import Scenario
     from mjship.sim.simulation import simulate
     diag = np.diag(C).tolist()

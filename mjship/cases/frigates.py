@@ -1,4 +1,4 @@
-"""The Lin & Kuang (2008, seed 000) comparison on mjship's frigate pair
+"""The Lin & Kuang (2008) comparison on mjship's frigate pair
 (assets/ships/frigate_tumblehome.toml, frigate_flared.toml): same underwater hull, topsides
 tilted 10 deg inward or outward, bilge keels of span 1.25 m and length 102.67 m.
 
@@ -7,9 +7,9 @@ wetted hull (where the two hulls differ), radiation memory and linear wave excit
 strip-theory HydroDB (the underwater hulls are the same), and roll damping either
 
 - "ikeda": Ikeda's friction + eddy (+ bilge-keel normal force and hull pressure when keels are
-  on), each in its own velocity form (plugins/roll_damping.py), or
+  on), each in its own velocity form (the roll_damping plugin), or
 - "blocking": Ikeda's friction + eddy for the naked hull plus Lin & Kuang's bilge-keel blocking
-  moment (plugins/bilge_keel_blocking.py) when keels are on.
+  moment (the bilge_keel_blocking plugin) when keels are on.
 
 Beam seas (waves towards +y), regular, lambda/L from 1.75 to 3.5 at steepness a k = 0.05 (the
 paper's cases span a k = 0.0465-0.1285), zero speed (the paper's Fn = 0.066 only enters Ikeda's
@@ -87,6 +87,7 @@ def scenario_text(hull, hydrodb, keels, damping="ikeda", lambda_over_l=None, hee
 
 
 def run(text):
+    """Run a scenario given as TOML text (paths in it absolute); returns the record."""
     from mjship.sim.scenario import Scenario
     from mjship.sim.simulation import simulate
     ds, _ = simulate(Scenario.from_toml_text(text, base_dir="."))
@@ -106,20 +107,6 @@ def peak_rms(t, roll, t_from):
     return float(np.sqrt(np.mean(np.square(peaks)))) if peaks else float(np.max(r))
 
 
-def sweep(hydrodb, damping="ikeda", lambdas=LAMBDA_OVER_L, duration=300.0):
-    """{(hull, keels): array of roll peak rms [rad] over lambdas}."""
-    out = {}
-    for hull in HULLS:
-        for keels in (False, True):
-            vals = []
-            for lam in lambdas:
-                ds = run(scenario_text(hull, hydrodb, keels, damping, lambda_over_l=lam, duration=duration))
-                t = ds["time"].values
-                vals.append(peak_rms(t, ds["displacement"].sel(dof="Roll").values, t[-1] * 2 / 3))
-            out[(hull, keels)] = np.array(vals)
-    return out
-
-
 def plot_sweep(res, lambdas, path, title):
     import matplotlib
     matplotlib.use("Agg")
@@ -136,29 +123,6 @@ def plot_sweep(res, lambdas, path, title):
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
-
-
-def blocking_equivalent(ship, omega, phi_a, pressure="total", n=400):
-    """Equivalent linear damping [N m s/rad] of the Lin & Kuang blocking moment for harmonic roll
-    phi = phi_a cos(omega t) about G in calm water (theta_m = phi_a): the work of the moment
-    over one cycle (quadrature of n points) divided by pi omega phi_a^2."""
-    from mjship.conventions import rotation_matrix
-    from mjship.sim.plugin import ShipState
-    from plugins.bilge_keel_blocking import PLUGIN
-
-    p = PLUGIN(ship, {"pressure": pressure, "theta_m_deg": float(np.degrees(phi_a)), "omega": float(omega)})
-    p.setup(type("CalmSim", (), {"sea": None})())
-    ts = np.arange(n) * (2 * np.pi / omega / n)
-    pos = np.array([0.0, 0.0, ship.cog[2] - ship.draft])
-    work = 0.0
-    for t in ts:
-        ph, rate = phi_a * np.cos(omega * t), -phi_a * omega * np.sin(omega * t)
-        R = rotation_matrix(ph, 0.0, 0.0)
-        om = np.array([rate, 0.0, 0.0])
-        st = ShipState(t, pos, R, np.array([ph, 0.0, 0.0]), np.zeros(3), om, R @ om,
-                       np.zeros(6), np.zeros(6), np.zeros(6))
-        work -= p.force(t, st, np.zeros(0))[3] * rate * (ts[1] - ts[0])
-    return work / (np.pi * omega * phi_a ** 2)
 
 
 def plot_decays(records, path):
@@ -183,6 +147,9 @@ def study(outdir, lambdas=LAMBDA_OVER_L, duration=240.0, dt=0.1):
     blocking model (theta_m from the run without keels at the same lambda, as the paper does),
     20 deg decays; JSON of the results and PNGs in outdir. Returns the results dict."""
     import json
+
+    from mjship.io.records import save_record
+
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     hdb = outdir / "frigate_hydrodb.nc"
@@ -213,7 +180,7 @@ def study(outdir, lambdas=LAMBDA_OVER_L, duration=240.0, dt=0.1):
     for hull in HULLS:
         for keels in (False, True):
             ds = run(scenario_text(hull, hdb, keels, "ikeda", heel_deg=20.0, duration=150.0, dt=dt))
-            ds.to_netcdf(outdir / f"decay_{hull}_{'keels' if keels else 'naked'}.nc", engine="h5netcdf")
+            save_record(ds, outdir / f"decay_{hull}_{'keels' if keels else 'naked'}.nc")
             recs[f"{hull}, {'with' if keels else 'without'} keels"] = (
                 ds["time"].values, ds["displacement"].sel(dof="Roll").values)
     plot_decays(recs, outdir / "frigate_decays.png")
