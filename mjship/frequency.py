@@ -1,21 +1,9 @@
 """Frequency-domain ship motions: coupled 6x6 RAOs, equivalent linearisation, response statistics.
 
-Equation of motion per wave frequency omega, heading beta and speed U (Lee 1976 eqs 1, 5-8; the
-coupled 6x6 form as Capytaine's ``rao_transfer_function``), with Capytaine's time sign
-x(t) = Re(X exp(-i omega_e t)):
-
-    [-omega_e^2 (M + A(omega_e)) - i omega_e (B(omega_e) + B_x) + C + C_x] X = F(omega, beta)
-
-omega_e = omega - k U cos(beta) is the encounter frequency (Capytaine's heading convention,
-beta = pi head seas), M the inertia matrix about G, A, B the radiation coefficients, C the
-hydrostatic stiffness, B_x, C_x extra linear damping / stiffness (plugins) and F the exciting force
-per unit wave amplitude. X is the RAO [m/m, rad/m] about G in the mean (seakeeping) frame.
-
-Equivalent linearisation (Lee 1976 eq 37 and following; seed 002 sect. 3.3): objects with
-``damping(omega_e, motion) -> (n, 6, 6)`` and optionally ``stiffness(omega_e, motion)`` receive the
-encounter frequencies (n,) and the complex motion amplitudes (n, 6) for the actual wave
-amplitude; the linear system is re-solved with their matrices until the motion amplitudes change
-by less than ``tol`` (relative), as Lee does for the cross-flow drag.
+Solves [-omega_e^2 (M + A) - i omega_e (B + B_x) + C + C_x] X = F per wave frequency, heading
+and speed (Lee 1976 eqs 1, 5-8; Capytaine's time sign x(t) = Re(X exp(-i omega_e t)),
+beta = pi head seas), X the RAO [m/m, rad/m] about G in the mean frame. Nonlinear damping is
+linearised equivalently and iterated (Lee 1976 eq. 37). See docs/theory/frequency_domain.md.
 """
 from __future__ import annotations
 

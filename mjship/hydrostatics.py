@@ -1,28 +1,11 @@
-"""Hydrostatics of a closed hull mesh: displaced volume and centres, waterplane, metacentres,
-the 6x6 restoring matrix, equilibrium draft and trim, and GZ / KN curves with free sinkage and
-trim.
+"""Hydrostatics of a closed hull mesh: volume, centres, waterplane, metacentres, the 6x6
+restoring matrix, equilibrium draft and trim, GZ / KN curves with free sinkage and trim.
 
-Everything is integrated exactly over the triangle mesh clipped by the plane waterline
-(:mod:`mjship.geometry.clip`: divergence theorem on the wetted surface, no panel-centroid
-rule), so a box barge gives its closed-form values to round-off.
-
-Floating position (frames of :mod:`mjship.conventions`):
-    heel = Euler roll phi, trim = Euler pitch theta, R = Ry(theta) Rx(phi) (yaw 0). Positive heel
-    rotates +y (port) towards +z: port side up, starboard immersed. Positive trim rotates +z towards
-    +x: bow down.
-    ``hydrostatics(mesh, draft, heel, trim)``: the hull-frame point (0, 0, draft) (midships, on
-    the centreline, ``draft`` above the keel) lies in the calm water plane, z_earth = R (r - (0, 0,
-    draft)). ``draft`` is thus measured along the hull's z axis at midships.
-    ``equilibrium`` / ``gz_curve``: the hull turns about G: r_earth = R (r - G) + (0, 0, z_G).
-
-Classical relations used (e.g. Rawson & Tupper, "Basic Ship Theory", ch. 4; Biran, "Ship
-Hydrostatics and Stability", ch. 2-5): BM_T = I_T / V, BM_L = I_L / V with I the waterplane
-second moments about axes through the centre of flotation F; KM = KB + BM; GM = KM - KG;
-GZ = righting lever = horizontal distance from G to the line of buoyancy through B, and
-KN = GZ + KG sin(phi) (the lever about the keel point K on the centreline, for G on the
-centreline). DYNING (seed 002, eqs 24-25 and 29) writes the restoring moment as
-rho g V (KN_phi - KG) sin(phi) with KN_phi "interpolated in cross curves": their KN_phi sin(phi)
-is the KN returned here, and M = rho g V GZ.
+Integrated exactly over the mesh clipped by the plane waterline (:mod:`mjship.geometry.clip`).
+Heel = Euler roll phi, trim = Euler pitch theta, R = Ry(theta) Rx(phi); positive heel lifts the
+port side, positive trim is bow down. ``hydrostatics(mesh, draft, heel, trim)`` puts the hull
+point (0, 0, draft) in the calm water plane; ``equilibrium`` / ``gz_curve`` turn the hull about
+G. GZ and KN as Rawson & Tupper (Basic Ship Theory, ch. 4). See docs/theory/hydrostatics.md.
 """
 from __future__ import annotations
 
@@ -331,8 +314,8 @@ def cross_curves(mesh, masses, heels, lcg=0.0, rho=RHO_SEA, free_trim=True, g=G)
     """Cross curves of stability: KN [m] (masses (n,), heels (k,)) -> (n, k) array.
 
     KN is the righting lever about the keel point K, the GZ of a G placed at K's height:
-    cog = (lcg, 0, 0), so GZ = KN - KG sin(phi) for any KG on the centreline (seed 002 eqs 24-29
-    interpolate in such tables). With free trim the trim balance uses this G; a real KG moves
+    cog = (lcg, 0, 0), so GZ = KN - KG sin(phi) for any KG on the centreline (Vredeveldt & Journee
+    1993, eqs 24-29, interpolate in such tables). With free trim the trim balance uses this G; a real KG moves
     the trimmed waterline only through the trim (second order at small trim)."""
     masses = np.atleast_1d(np.asarray(masses, float))
     cog = np.array([float(lcg), 0.0, 0.0])

@@ -1,28 +1,9 @@
 """Compiled (numba) kernels of :class:`mjship.geometry.clip.WettedSurface`: the per-step hot path
 of the body-nonlinear hydrostatic and Froude-Krylov plugins.
 
-Same mathematics as the numpy path (see WettedSurface's docstring): with p linear over each face
-(vertex values p_i), face area vector S = A n and barycentric coordinates L_i, the wet part Q of
-a face contributes
-    int_Q p n dA     = S sum_i p_i m_i,         m_i = int_Q L_i dA / A,
-    int_Q p r x n dA = (sum_j c_j r_j) x S,     c_j = sum_i p_i M_ij,  M_ij = int_Q L_i L_j dA / A.
-A wholly wet face has m_i = 1/3, M_ij = (1 + delta_ij)/12 (Zienkiewicz's area-coordinate
-integral int L_i L_j dA = A (1 + delta_ij)/12). A cut face's wet part is the corner triangle
-T = (a, P, Q), P = a + s (b - a), Q = a + u (c - a), at its odd vertex a (the one alone on its
-side of d = 0), s = d_a / (d_a - d_b), u = d_a / (d_a - d_c), or the face minus T. T has area
-fraction s u, barycentrics (1, 0, 0), (1 - s, s, 0), (1 - u, 0, u) at its corners and vertex
-pressures p_a, p_P = p_a + s (p_b - p_a), p_Q = p_a + u (p_c - p_a); the linear-triangle formula
-int_T p L_j dA = A_T/12 (sum_k p_k L_jk + sum_k p_k sum_k L_jk) over T's corners k gives, with
-P_T = p_a + p_P + p_Q,
-    c_a = s u/12 (p_a + (1 - s) p_P + (1 - u) p_Q + (3 - s - u) P_T),
-    c_b = s u/12 s (p_P + P_T),   c_c = s u/12 u (p_Q + P_T),   sum_i p_i m_i = s u P_T / 3,
-and the face minus T is the whole-face value minus these. Wet means d < 0 (a vertex at d = 0 is
-dry, as in the numpy path); d is linear along edges, so the cut is exact against a plane.
-
-The numpy path needs ~60 array operations per call, whose fixed overhead dominates on a
-~2000-face hull; here one pass over the faces does it. The only difference from the numpy path
-is the summation order (and (sum_j c_j r_j) x S instead of sum_j c_j (r_j x S)), so results
-agree to round-off. Compiled once and cached on disk (cache=True: __pycache__ next to this file).
+Same mathematics as the numpy path (pressure linear over each face, the cut face's wet corner
+triangle in barycentric form); only the summation order differs, so results agree to round-off.
+Compiled once and cached on disk (cache=True). See docs/theory/hydrostatics.md.
 """
 from __future__ import annotations
 

@@ -1,31 +1,10 @@
 """Exact clipping of a closed triangle mesh by a plane or a surface z = eta(x, y), and the
 integrals over the wetted part: volume, centre of buoyancy, waterplane, pressure wrench.
 
-Clipping (triangle by triangle, fully vectorised). With the signed distance d at the vertices
-(d < 0 wet; d = z - eta(x, y) for a surface, d = (r - r0) . n for a plane), each edge whose end
-points differ in sign is cut where the linear interpolation of d vanishes,
-r = r_i + d_i / (d_i - d_j) (r_j - r_i). The wet part of a triangle is then a triangle or a
-quadrilateral made of wet vertices and cut points (all in the triangle's plane, wound like the
-triangle). It is written as a quad (P0, P1, P2, P3) = triangles (P0 P1 P2) + (P0 P2 P3), chosen
-from the six candidates (3 vertices, 3 edge points) by a lookup on the wet pattern, so every
-face goes through the same arithmetic with no Python loop and no branch. Against a plane the
-cut is exact; against a curved surface the waterline is straight inside each triangle (the
-linear interpolation of d), which converges with the mesh size.
-
-Integrals over a flat triangle with vertices r_i (exact for fields linear in position):
-    int p dA       = A (p_0 + p_1 + p_2) / 3
-    int p r dA     = A/12 (sum_i p_i r_i + (sum_i p_i)(sum_i r_i))
-    int x_a x_b dA = A/12 (sum_i x_ai x_bi + (sum_i x_ai)(sum_i x_bi))
-(the quadratic-moment formula of a linear triangle, e.g. Zienkiewicz's area-coordinate integral
-int L_i L_j dA = A (1 + delta_ij) / 12). The pressure wrench takes p at the vertices and linear
-over each face (barycentric form, see :class:`WettedSurface`): a pressure linear in position
-(hydrostatic -rho g z) is integrated exactly, any other p as its linear interpolant.
-
-Volumes and centroids need no cap over the waterplane: by the divergence theorem with fields that
-vanish on the cut (z = 0 in a frame where the cut plane is z = 0), for the submerged body W
-bounded by the wet surface S_w (outward n) and the waterplane cap,
-    V = int_Sw z n_z dS,   int_W x dV = int_Sw x z n_z dS,   int_W z dV = int_Sw z^2/2 n_z dS,
-and for any f(x, y) over the waterplane  int_wp f dA = -int_Sw f n_z dS  (div (0, 0, f) = 0).
+Offers :func:`wet_triangles`, :func:`pressure_wrench`, :func:`clip_mesh` and :class:`WettedSurface`
+(vectorised). Wet means signed distance d < 0; normals point out of the hull; pressures are taken
+linear over each face, so a hydrostatic pressure is integrated exactly. Volumes by the divergence
+theorem on the wet surface (no waterplane cap). See docs/theory/hydrostatics.md.
 """
 from __future__ import annotations
 

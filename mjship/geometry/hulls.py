@@ -161,7 +161,7 @@ def lewis_hull(length, beam, draft, depth, cb, cm=0.98, cwp=None, n_x=41, n_z=12
     so that the waterplane coefficient is cwp (default (1 + 2 cb)/3, a usual design estimate).
     Each station is the Lewis form (Lewis 1929, via :func:`mjship.strip.lewis.lewis_coefficients`)
     of beam 2 b(x), draft T and area coefficient sigma = A / (2 b T), clamped into the valid range
-    of seed 002 (Journee's limits). Where the clamp acts the section area changes, so the mesh's
+    of Vredeveldt & Journee (1993) (Journee's limits). Where the clamp acts the section area changes, so the mesh's
     actual block coefficient can differ from ``cb`` (compute it from the mesh volume at draft T).
     Full Lewis forms (sigma near 1) bulge slightly below the keel point off the centreline; those
     points are flattened onto the baseline z = 0. Above the waterline the sides are vertical to the

@@ -1,35 +1,11 @@
-"""Frank close-fit pulsating-source method for 2-D sections in deep water.
+"""Frank close-fit pulsating-source method for 2-D sections in deep water (Frank 1967).
 
-Source distribution of constant strength on straight panels (Frank 1967, NSRDC Report 2375, cited
-by Lee 1976, seed 001 sect. "hydrodynamic coefficients"), for any number of contours: single
-hulls, twin hulls (catamaran / SWATH demi-hulls, their interaction is in the Green function) and
-fully submerged parts.
-
-Green function (deep water, time factor exp(-i omega t), K = omega^2/g, field P = (y, z), source
-Q = (a, b), x = y - a, Y = z + b <= 0, W = Y + i|x|; Wehausen & Laitone 1960 eq. 13.17 rebuilt and
-checked numerically against the wavenumber integral in the tests):
-
-    G = ln r - ln r1 - 2 F(x, Y) - 2 pi i exp(K Y) cos(K x),
-    F = PV int_0^inf exp(k Y) cos(k x) / (k - K) dk = Re[exp(K W) E1(K W)] - pi exp(K Y) sin(K|x|),
-
-r = |P - Q|, r1 = |P - Q'| with the image Q' = (a, -b). G satisfies G_z = K G on z = 0 and behaves
-as -2 pi i exp(K z) exp(i K |y|) far away (outgoing waves). Near the free surface G ~ ln r + ln r1,
-so G is split as [ln r + ln r1] (integrated exactly over each panel) + a regular rest
--2 [F + ln(K r1)] + 2 ln K - 2 pi i ... (continuous, integrated by Gauss-Legendre points).
-
-Integral equation (Neumann, normal n out of the body into the fluid):
-    pi sigma(P) + PV int sigma(Q) dG/dn_P ds_Q = V_n(P)  on the wetted contour,
-and the potential phi(P) = int sigma G ds. Irregular frequencies are removed as Lee (1976, seed 001
-p. 22, after Ohmatsu 1975) describes: the sources are extended onto the inner waterline (a "lid"
-inside each surface-piercing part) where the wall condition d phi/dz = 0 is imposed on the inner
-side. (Lee's other choice, phi = 0 on the lid, gives the interior Dirichlet problem discontinuous
-data at the waterline corners in a source formulation; its lid source strengths blow up there and
-the results did not converge with the panel count, so the wall condition is used.) The
-infinite-frequency limit uses G_inf = ln r - ln r1 (phi = 0 on the free surface).
-
-Cost: the Rankine part is built once per section; the regular part is evaluated for all
-frequencies as one array (Panels.influence_many, only one row of each mirror pair of a symmetric
-section) and the stacked systems are solved by one batched np.linalg.solve (solve_many).
+Offers the free-surface Green function (:func:`green_regular`, :func:`exp_e1`), the panel
+influence matrices (:class:`Panels`) and batched solves (:func:`solve`, :func:`solve_many`) for
+any number of contours (twin hulls, submerged parts). Time factor exp(-i omega t), K = omega^2/g,
+normals out of the body; irregular frequencies removed by an interior lid with the wall
+condition (Lee 1976, after Ohmatsu 1975). Green function after Wehausen & Laitone (1960)
+eq. 13.17. See docs/theory/strip_theory.md.
 """
 from __future__ import annotations
 

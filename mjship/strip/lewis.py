@@ -1,29 +1,9 @@
 """Lewis two-parameter conformal mapping of ship sections, with DYNING's validity clamping.
 
-Mapping (Lewis 1929; the form and notation of Journee, "Quick strip theory calculations in ship
-design", 1992, used by DYNING/SEAWAY, seed 002 ch. 2-3): with the parameter theta measured from the
-keel (theta = 0) to the port waterline (theta = pi/2),
-
-    y(theta) =  M_s [(1 + a1) sin(theta) - a3 sin(3 theta)]
-    z(theta) = -M_s [(1 - a1) cos(theta) + a3 cos(3 theta)]
-
-(y to port, z up, z = 0 the waterline; theta < 0 gives the starboard side). It is the image of the
-unit half circle under the map zeta -> M_s (zeta + a1/zeta + a3/zeta^3). Hence
-
-    B/2 = M_s (1 + a1 + a3),   T = M_s (1 - a1 + a3),   H0 = B / (2 T),
-    sigma = A / (B T) = (pi/4) (1 - a1^2 - 3 a3^2) / ((1 + a3)^2 - a1^2).
-
-Solving for a1, a3 (Journee 1992, eq. for c1):
-    c1 = 3 + 4 sigma/pi + (1 - 4 sigma/pi) ((H0 - 1)/(H0 + 1))^2,
-    a3 = (-c1 + 3 + sqrt(9 - 2 c1)) / c1,   a1 = (H0 - 1)/(H0 + 1) (a3 + 1),   M_s = B / (2 (1 + a1 + a3)).
-
-Validity (seed 002 sect. 2.1, limits of Journee 1992; outside them the contour is re-entrant or
-loops): for H0 <= 1:  3 pi/32 (2 - H0)    < sigma < pi/32 (10 + H0 + 1/H0)
-          for H0 >  1:  3 pi/32 (2 - 1/H0)  < sigma < pi/32 (10 + H0 + 1/H0)
-"If a value of sigma is outside of this range it has to be set to the value of the nearest border
-of this range" (seed 002). DYNING's further numerical restrictions (seed 002 sect. 2.1 and 3.3):
-0.01 B/2 < T < B/(2 * 0.01), i.e. H0 in [0.01, 100], and sigma <= 0.999. The returned flag says
-where any of these clamps acted.
+Offers :func:`lewis_coefficients`, :func:`lewis_contour`, :func:`lewis_map` and
+:func:`sigma_limits`. y to port, z up, z = 0 the waterline; theta = 0 keel, +pi/2 port
+waterline. Lewis (1929) in Journee's (1992) notation with the limits of Vredeveldt & Journee
+(1993, sect. 2.1 and 3.3). See docs/theory/strip_theory.md.
 """
 from __future__ import annotations
 
@@ -31,12 +11,21 @@ import numpy as np
 
 from mjship.errors import InputError
 
-H0_MIN, H0_MAX = 0.01, 100.0   # seed 002: B/2 > 0.01 T and T > 0.01 B/2
-SIGMA_MAX = 0.999              # seed 002 sect. 3.3 numerical restriction
+H0_MIN, H0_MAX = 0.01, 100.0   # Vredeveldt & Journee 1993: B/2 > 0.01 T and T > 0.01 B/2
+SIGMA_MAX = 0.999              # Vredeveldt & Journee 1993 sect. 3.3 numerical restriction
 
 
 def sigma_limits(h0):
-    """Journee's (seed 002) lower and upper bound of the area coefficient for half-beam/draft h0."""
+    """Journee's (1992) bounds of the area coefficient sigma for half-beam/draft h0.
+
+    Parameters
+    ----------
+    h0 : float or array, H0 = B / (2 T).
+
+    Returns
+    -------
+    lower, upper : arrays like h0.
+    """
     h0 = np.asarray(h0, dtype=float)
     lower = np.where(h0 <= 1.0, 3 * np.pi / 32 * (2 - h0), 3 * np.pi / 32 * (2 - 1 / h0))
     upper = np.pi / 32 * (10 + h0 + 1 / h0)

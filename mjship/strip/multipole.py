@@ -1,31 +1,9 @@
 """Ursell-Tasai multipole method for Lewis-form sections in deep water (heave, sway, roll).
 
-Ursell (1949, Q. J. Mech. Appl. Math. 2, heaving circular cylinder; sway/roll Ursell 1949 and
-Tasai 1959/1961 for Lewis forms, seed 003 refs 22-26) represents the radiation potential as one
-wave-making singularity at the origin plus a series of multipoles that each satisfy the linear
-free-surface condition and decay at infinity; the series coefficients are fitted to the body
-boundary condition. Here it is rebuilt in the mapped plane of the Lewis form (seed 002 ch. 3):
-
-    X = y + i s (s = -z, depth), X(zeta) = M (zeta + a1/zeta + a3/zeta^3), body |zeta| = 1,
-    fluid |zeta| > 1, Im zeta > 0; the real zeta-axis maps onto the free surface s = 0.
-
-With w = phi + i psi, the free-surface condition phi_s + K phi = 0 on s = 0 (K = omega^2/g) holds
-for w_n = Q + i K P with Q = zeta^-n and dP/dzeta = X'(zeta) Q (Q, P real on the axis):
-
-    w_n = zeta^-n + i K M [ -zeta^(1-n)/(n-1) + a1 zeta^(-n-1)/(n+1) + 3 a3 zeta^(-n-3)/(n+3) ]
-
-(the Lewis-form multipoles of Tasai, in this sign convention; symmetric in y for even n, so heave
-uses n = 2, 4, ..., sway and roll n = 3, 5, ...). The wave-making terms are the free-surface
-pulsating source G(y, z; 0, 0) at the waterline centre for heave and its horizontal derivative (a
-horizontal wave dipole) for sway and roll, with the Green function of :mod:`mjship.strip.closefit`
-(time factor exp(-i omega t), outgoing waves). Infinite frequency: phi = 0 on the free surface,
-w_n = i zeta^-n (odd n heave, even n sway/roll), no wave terms.
-
-The complex coefficients are fitted to the Neumann condition d phi/dn = n_j by weighted least
-squares on Gauss points of the half contour (y > 0), which converges geometrically in the number
-of terms for Lewis forms (checked in the tests against the closed form of the infinite-frequency
-heave added mass of Lewis forms, rho pi M^2 ((1 + a1)^2 + 3 a3^2) / 2, Landweber & de Macagno 1957).
-Forces follow from the pressure p = i omega rho phi on the contour.
+Offers :func:`solve_lewis`: added mass, damping and radiation potentials per unit length of a
+Lewis form, DOFs [sway +y, heave +z, roll about +x] about the waterline centre, time factor
+exp(-i omega t). Ursell (1949) and Tasai (1959/1961), built in the Lewis-form mapped plane
+(Vredeveldt & Journee 1993, ch. 3). See docs/theory/strip_theory.md.
 """
 from __future__ import annotations
 

@@ -287,7 +287,7 @@ def build_panels(contours, n_panels=64, lid=True):
 
 
 def trapped_wave_omegas(waterlines, g=9.81, n_max=4):
-    """Lee (1976, seed 001 eq. 21; Lee, Jones & Bedel 1971): waves trapped between two
+    """Lee (1976, DTNSRDC 76-0046, eq. 21; Lee, Jones & Bedel 1971): waves trapped between two
     surface-piercing hulls at omega^2 b / g = n pi / (2 (1 - a/b)), n = 1, 2, ..., with b half the
     distance between the hull centrelines and a the half-beam of one hull at the waterline; i.e.
     K = n pi / (2 (b - a)) for an inner gap 2 (b - a). Given for the two outermost pieces of a

@@ -1,23 +1,8 @@
 """Discretisation of a spectrum into wave components (Lewis / St. Denis-Pierson superposition).
 
-The sea is a sum of N independent regular components, eta = sum a_j cos(theta_j) (Lewis, 1963
-seminar notes: "the response is the sum of the ship's responses to all of the wave components").
-With frequencies on a uniform grid of spacing d omega the sum repeats itself after 2 pi / d omega
-(200 components over 2 rad/s: every 10 minutes), so the default methods randomise them:
-
-- "equal_energy": bin edges at the energy quantiles j/N of the spectrum; each component carries
-  m0 / N (a_j = sqrt(2 m0 / N)), its frequency drawn at a random energy quantile inside its bin.
-  Total variance is exactly m0 whatever N; no two frequencies coincide, so no repetition period.
-- "random": uniform bins over [omega_min, omega_max], frequency drawn uniformly in each bin,
-  a_j = sqrt(2 S(omega_j) d omega) (a Monte Carlo estimate of m0 over that range). The default
-  range holds all but 1e-5 (below) and 1e-3 (above) of the variance (:func:`frequency_range`).
-- "uniform": bin centres, a_j = sqrt(2 S d omega): repeats after 2 pi / d omega (for FFT work).
-
-Short-crested seas use the single-summation method: every component gets its own direction drawn
-from D(theta), so each frequency travels in one direction and the point spectrum is S(omega) exactly
-(double summation over a direction grid would phase-lock equal frequencies).
-Everything random comes from ``numpy.random.default_rng(seed)`` in a fixed order (frequencies,
-phases, directions): the same seed gives the same sea.
+Methods "equal_energy" (default; no repetition period, variance exactly m0), "random" and
+"uniform"; short-crested seas by single summation (one direction per component). All random
+numbers come from ``numpy.random.default_rng(seed)`` in a fixed order. See docs/theory/waves.md.
 """
 from __future__ import annotations
 

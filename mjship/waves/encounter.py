@@ -1,18 +1,8 @@
 """Encounter frequency and the spectrum seen from a ship with speed (Goodrich, 1963 notes).
 
-A ship moving with speed U along +x meets a component of frequency omega, travelling towards
-direction beta (Capytaine: 0 following, pi head), at
-    omega_e = omega - k(omega) U cos(beta)            (deep water: omega - omega^2 U cos(beta) / g).
-In following and quartering seas (U cos beta > 0) omega_e(omega) rises to a maximum where the
-group velocity equals U cos beta (deep water omega = g / (2 U cos beta), omega_e = g / (4 U cos
-beta)), falls to zero where the phase speed equals U cos beta, and is negative beyond (the ship
-overtakes the waves; the apparent frequency is |omega_e|). One apparent frequency then belongs
-to up to three wave frequencies: Goodrich's "overlap" of encounter frequencies.
-
-The encounter spectrum conserves energy in each band:
-    S_e(w_e) = sum over roots omega_i of |omega_e(omega_i)| = w_e of S(omega_i) / |d omega_e/d omega|_i
-with d omega_e / d omega = 1 - U cos(beta) / c_g(omega), so that the integral of S_e over
-w_e >= 0 equals m0 (the density has integrable 1/sqrt singularities at the turning point).
+omega_e = omega - k(omega) U cos(beta) (beta: direction of travel, 0 following, pi head); the
+encounter spectrum conserves energy over the up to three wave frequencies of one apparent
+frequency in following seas. See docs/theory/waves.md.
 """
 from __future__ import annotations
 

@@ -1,17 +1,8 @@
 """Wave groups: runs of successive waves higher than a given height (Trincas; Kimura 1980).
 
-Trincas models the environmental event A_j "a group of j successive waves exceeding Hmax" by
-the run-length law P(j) = p^(j-1) (1 - p), with p the probability that a wave exceeds Hmax.
-For independent Rayleigh heights (Longuet-Higgins 1952) p = exp(-2 (H/Hs)^2). Successive
-heights in real seas are correlated, more so in narrow spectra; Kimura (1980, Proc. 17th
-ICCE, 2955-2973) treats the heights as a Markov chain whose transition probability p22 =
-P(H_{i+1} > H | H_i > H) follows from the two-dimensional Rayleigh density of successive
-amplitudes with correlation parameter kappa:
-    p(x1, x2) = x1 x2 / (1 - k^2) exp(-(x1^2 + x2^2) / (2 (1 - k^2))) I0(k x1 x2 / (1 - k^2)),
-x_i = a_i / sqrt(m0) (envelope amplitudes), so that P(j) = p22^(j-1) (1 - p22) and the mean run
-length is 1 / (1 - p22). kappa from the spectrum (Battjes & van Vledder 1984, Longuet-Higgins
-1984): kappa = |integral S(omega) exp(i omega tau) d omega| / m0 with tau = Tz (Tm02).
-kappa = 0 gives back the independent case exactly.
+Run-length law P(j) = p^(j-1) (1 - p) for independent Rayleigh heights, or with Kimura's
+Markov-chain transition probability from the correlation kappa of successive amplitudes.
+See docs/theory/waves.md.
 """
 from __future__ import annotations
 

@@ -1,19 +1,7 @@
 """Long-term response statistics from a wave scatter diagram (Hs x period occurrence table).
 
-Lee (1976, p. 18) combines the short-term Rayleigh predictions of each sea state with its
-frequency of occurrence (Hogben & Lumb / Miles's North Atlantic sample) to give the probability
-that a ship exceeds a response level. With p_ij the probability of sea state (Hs_i, T_j), its
-response variance m0_ij and zero-crossing rate nu_ij = sqrt(m2_ij / m0_ij) / (2 pi):
-
-- probability that a response amplitude (one per cycle) picked at random over the long term
-  exceeds x (cycle-weighted mixture of Rayleigh laws; e.g. Ochi 1978, ISSC):
-      Q(x) = sum p_ij nu_ij exp(-x^2 / (2 m0_ij)) / sum p_ij nu_ij,
-- probability that x is exceeded at least once in an exposure time D (Poisson up-crossings):
-      P_D(x) = 1 - exp(-D sum p_ij nu_ij exp(-x^2 / (2 m0_ij))).
-
-The response spectrum of a cell is |H(omega)|^2 S(omega; Hs_i, T_j) for a transfer function
-H (default H = 1: the wave elevation itself), with the spectrum family of :mod:`spectra` and the
-table's period kind (tp, tz or t1) converted to Tp for that family.
+Cycle-weighted mixture of Rayleigh laws over the sea states (Lee 1976 p. 18; Ochi 1978) and the
+probability of exceedance in an exposure time (Poisson up-crossings). See docs/theory/waves.md.
 """
 from __future__ import annotations
 

@@ -1,42 +1,10 @@
 """A sea as a sum of linear (Airy) components and its kinematics at arrays of points.
 
-Conventions (as :mod:`mjship.conventions` and Capytaine):
-    eta(x, y, t) = r(t) sum_j a_j cos(theta_j),
-    theta_j = k_j (x_e cos b_j + y sin b_j) - omega_j t + phi_j,
-i.e. eta = Re(sum a_j exp(i phi_j) exp(i k_j . x) exp(-i omega t)) with Capytaine's time sign
-exp(-i omega t); b_j is the direction the component travels *towards* (0: +x, following seas
-for a ship heading +x; pi: head seas; pi/2: towards +y). z is up, z = 0 the calm surface,
-depth h (inf for deep water).
-
-Frame speed: with ``frame_speed`` U the (x, y, z, t) given to the methods are coordinates in a
-frame moving with U along +x (the seakeeping frame of mjship's earth frame), x_e = x + U t. The
-phase then advances at the encounter frequency omega_e = omega - k U cos b (see
-:mod:`mjship.waves.encounter`). Velocities and accelerations are the water's, in earth-fixed axes
-(not relative to the moving frame); accelerations are local dv/dt (linear theory).
-
-Velocity potential (linear, finite depth; Airy):
-    phi = g a / omega cosh(k(z + h)) / cosh(kh) sin(theta)
-so that eta = -1/g dphi/dt at z = 0 and the kinematic condition dphi/dz = deta/dt holds there;
-velocity u_h = a omega cosh(k(z+h))/sinh(kh) cos(theta) along (cos b, sin b),
-w = a omega sinh(k(z+h))/sinh(kh) sin(theta); dynamic pressure p = -rho dphi/dt =
-rho g a cosh(k(z+h))/cosh(kh) cos(theta) (deep water: every depth factor is exp(kz)). The
-hyperbolic ratios are evaluated as (exp(kz) +- exp(-k(z+2h))) / (1 +- exp(-2kh)), which cannot
-overflow at large kh.
-
-Ramp: r(t) = (1 - cos(pi t / T_ramp)) / 2 for 0 <= t < T_ramp, 0 before, 1 after; the same
-factor multiplies elevation, velocity, acceleration and pressure (a start-up device).
-
-Stretching for points above the mean level (linear kinematics are only defined up to z = 0):
-``"none"`` evaluates the expressions as they stand (exp(kz) extrapolation); ``"wheeler"``
-(Wheeler 1970, J. Petroleum Tech. 22(3) 359-367) maps the actual column [-h, eta] onto
-[-h, 0], z' = h (z - eta) / (h + eta) (deep water: z' = z - eta), so that at the surface the
-dynamic pressure equals rho g eta and the total pressure -rho g z + p is zero; ``"vertical"``
-holds the values at z = 0 for z > 0 (constant extrapolation). Points above eta are outside the
-water; their values are an extension, not physics.
-
-Precision: ``"double"`` (default) uses float64 trigonometry; ``"single"`` reduces the phases
-modulo 2 pi in float64 and takes cos/sin in float32 (absolute error ~1e-7 per metre of amplitude,
-about 8 times faster on this machine; see benchmarks/bench_waves.py).
+eta(x, y, t) = r(t) sum_j a_j cos(k_j (x_e cos b_j + y sin b_j) - omega_j t + phi_j), Capytaine's
+time sign and directions (b: direction of travel, pi head seas), z up from the calm surface,
+x_e = x + U t in a frame moving with ``frame_speed`` U. Velocities and accelerations are the
+water's, earth-fixed; pressure is the dynamic part. Optional ramp r(t) and Wheeler (1970)
+stretching above z = 0. See docs/theory/waves.md.
 """
 from __future__ import annotations
 

@@ -1,23 +1,8 @@
 """One-sided wave spectra S(omega) [m^2 s / rad], omega in rad/s; m0 = integral S d omega.
 
-Forms (sources):
-- Pierson-Moskowitz (Pierson & Moskowitz 1964) as Lee (1976) eq 16: S = C1 w^-5 exp(-C2 w^-4)
-  with C1 = alpha g^2 = 0.78 (alpha = 0.0081) and C2 = 4 alpha g^2 / Hs^2 = 3.12 / Hs^2: one
-  parameter, Tp follows from Hs.
-- Bretschneider / ITTC two-parameter (Lee eq 16, "modal period" T0 = Tp): C1 = 5/16 Hs^2 wp^4
-  = 487.06 Hs^2 / Tp^4, C2 = 5/4 wp^4 = 1948.24 / Tp^4. The ITTC (1978) form quotes the same
-  spectrum with T1: C1 = 173 Hs^2 / T1^4, C2 = 691 / T1^4.
-- JONSWAP (Hasselmann et al. 1973), the family Trincas uses: Bretschneider shape times the peak
-  enhancement gamma^r, r = exp(-(w - wp)^2 / (2 sigma^2 wp^2)), sigma = sigma_a (w <= wp) or
-  sigma_b (w > wp), scaled so that m0 = Hs^2 / 16 exactly (the scale is computed by quadrature,
-  not by the approximate 1 - 0.287 ln gamma). gamma = 1 is Bretschneider.
-- A user table (omega, S), linearly interpolated, zero outside the table.
-
-Periods: Tp = 2 pi / wp (peak), T1 = 2 pi m0 / m1 (mean), Tz = 2 pi sqrt(m0 / m2) (mean
-zero up-crossing). For the Bretschneider shape the moments are closed form,
-m_n = C1/4 C2^((n-4)/4) Gamma(1 - n/4), so T1 = Tp 1.25^(-1/4) / Gamma(3/4) = 0.7718 Tp and
-Tz = Tp (1.25 pi)^(-1/4) = 0.7104 Tp; for JONSWAP the ratios depend on gamma and are computed
-(e.g. gamma = 3.3: Tz = 0.7774 Tp, T1 = 0.8343 Tp).
+Pierson-Moskowitz (1964, as Lee 1976 eq. 16), Bretschneider / ITTC (1978) two-parameter,
+JONSWAP (Hasselmann et al. 1973, scaled to m0 = Hs^2/16 exactly) and tabulated spectra, with
+the period conversions Tp, T1, Tz. See docs/theory/waves.md.
 """
 from __future__ import annotations
 

@@ -1,28 +1,8 @@
 """Short-term statistics of a zero-mean, stationary Gaussian response from its spectrum.
 
-Assumptions (Lee 1976, p. 18): linear response, Gaussian process, narrow band, so amplitudes
-(peaks) follow the Rayleigh law P(A > a) = exp(-a^2 / (2 m0)).
-
-- Moments m_n = integral omega^n S(omega) d omega (Lee eq 14-15: response variance
-  E = integral |H|^2 S d omega; velocity and acceleration variances m2, m4).
-- Periods: T1 = 2 pi m0/m1, Tz = 2 pi sqrt(m0/m2) (mean zero up-crossing, Rice), Tc = 2 pi
-  sqrt(m2/m4) (mean crest period), bandwidth eps = sqrt(1 - m2^2/(m0 m4)).
-- Lee eq 17: amplitude statistic = C sqrt(m0) with C = 1.253 (average), 2.0 (significant, mean of
-  the highest third), 2.546 (mean of the highest tenth); heights are twice the amplitudes.
-  :func:`rayleigh_mean_of_highest` gives the exact Rayleigh values (1.2533, 2.0025, 2.5457).
-- Most probable extreme amplitude in N cycles sqrt(2 m0 ln N) (Longuet-Higgins 1952, the mode
-  for large N), and the expected extreme that Trincas quotes from Longuet-Higgins 1952:
-  a_max / a_rms = (ln N)^(1/2) + 0.2886 (ln N)^(-1/2), a_rms = sqrt(2 m0) (0.2886 = Euler's
-  gamma / 2). The probability that the largest of N independent Rayleigh amplitudes exceeds a is
-  1 - (1 - exp(-a^2/(2 m0)))^N (Trincas).
-- Lee eq 20 (Ochi 1973): the extreme amplitude not exceeded with probability 1 - delta in T
-  hours, xi = sqrt(2 m0 ln(3600 T / (2 pi delta) sqrt(m2/m0))) for small delta; delta = 1 is the
-  most probable extreme (exceeded with probability 1 - 1/e = 63.2 %).
-- Lee eq 18: expected number of slams (or emergences, deck wettings) in n seconds from the
-  relative motion variance E and relative velocity variance Ev at a point with clearance Co and
-  threshold velocity VT: N = n / (2 pi) sqrt(Ev / E) exp(-Co^2/(2E) - VT^2/(2Ev)) (Rice's
-  up-crossing rate of level Co times the Rayleigh probability that the crossing velocity
-  exceeds VT; Ochi 1964).
+Spectral moments and periods, Rayleigh amplitude statistics (Lee 1976 eqs 14-17), extremes
+(Longuet-Higgins 1952; Ochi 1973, Lee eq. 20) and slamming rates (Lee eq. 18, Ochi 1964).
+See docs/theory/waves.md.
 """
 from __future__ import annotations
 
