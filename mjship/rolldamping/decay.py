@@ -1,30 +1,11 @@
 """Roll decay analysis: extinction curve, damping coefficients and the equivalent linear damping
-ratio per cycle, from a free-roll record (an mjship run as netCDF, or a measured CSV).
+ratio per cycle, from a free-roll time history (read one with :func:`mjship.io.records.read_motion`).
 
-Model of the free decay (per unit virtual inertia I' = I44 + A44):
-
-    phi_dd + b1 phi_d + b2 phi_d |phi_d| + b3 phi_d^3 + omega0^2 phi = 0
-
-b1 [1/s], b2 [1/rad], b3 [s/rad^2]; with the restoring coefficient C44 = Delta GM the
-dimensional coefficients are B_i = b_i C44 / omega0^2.
-
-Two readings of the same record:
-
-1. Extinction curve (Froude's method; Himeno 1981 sect. 2): successive extrema phi_n (absolute
-   values, one per half cycle), decrement Delta phi = phi_n - phi_{n+1} against the mean
-   amplitude phi_m = (phi_n + phi_{n+1})/2. The energy balance over a half cycle of harmonic roll
-   (see :mod:`mjship.rolldamping.equivalent`) gives
-       Delta phi = (pi / 2 omega0) [b1 phi_m + (8/3pi) omega0 b2 phi_m^2 + (3/4) omega0^2 b3 phi_m^3]
-   i.e. Delta phi = a phi_m + b phi_m^2 (+ c phi_m^3) with a = pi b1 / (2 omega0),
-   b = 4 b2 / 3, c = 3 pi omega0 b3 / 8 (the classic a-b(-c) coefficients).
-   It assumes light damping (an O(zeta^2) error) and amplitudes varying slowly over a cycle.
-2. Direct regression of the equation of motion on the sampled record (derivatives from a
-   smoothing-free cubic spline of phi(t)): least squares of phi_dd on (phi_d, phi_d |phi_d|,
-   [phi_d^3], phi). Exact for a record of the model itself; used when the record is fine enough
-   (>= 20 samples a period).
-
-The equivalent linear damping ratio per cycle: zeta_n = delta_n / sqrt(4 pi^2 + delta_n^2) with
-the logarithmic decrement over a full cycle delta_n = ln(phi_n / phi_{n+2}).
+Model (per unit virtual inertia I44 + A44):
+phi_dd + b1 phi_d + b2 phi_d |phi_d| + b3 phi_d^3 + omega0^2 phi = 0, b1 [1/s], b2 [1/rad],
+b3 [s/rad^2]; dimensional B_i = b_i C44 / omega0^2. Two readings: Froude's extinction curve
+(Himeno 1981 sect. 2) and a direct least-squares regression of the equation of motion.
+Method notes: docs/theory/roll_damping.md ("Decay analysis").
 """
 from __future__ import annotations
 
@@ -38,6 +19,9 @@ from mjship.errors import InputError
 
 @dataclass
 class DecayAnalysis:
+    """Result of :func:`analyse`: extrema, extinction curve and damping coefficients of a decay
+    (roll in rad, time in s; fields commented below)."""
+
     omega0: float               # damped natural frequency from the zero crossings [rad/s]
     peak_times: np.ndarray      # times of the extrema [s]
     peaks: np.ndarray           # |phi| at the extrema [rad]
@@ -52,7 +36,20 @@ class DecayAnalysis:
     cubic: bool
 
     def dimensional(self, c44, use="direct"):
-        """(B1 [N m s], B2 [N m s^2], B3 [N m s^3]) for restoring coefficient C44 [N m/rad]."""
+        """Dimensional damping coefficients B_i = b_i C44 / omega0^2.
+
+        Parameters
+        ----------
+        c44 : float
+            Roll restoring coefficient [N m/rad].
+        use : str
+            "direct" (the regression, when available) or "extinction".
+
+        Returns
+        -------
+        tuple of float
+            (B1 [N m s], B2 [N m s^2][, B3 [N m s^3]]).
+        """
         b = self.b_direct if (use == "direct" and self.b_direct is not None) else self.b_extinction
         w2 = (self.omega_direct if (use == "direct" and self.omega_direct) else self.omega0) ** 2
         return tuple(bi * c44 / w2 for bi in b)
@@ -95,9 +92,25 @@ def _extrema(t, phi):
 
 
 def analyse(t, phi, cubic=False, min_amplitude=None, direct=True):
-    """Decay analysis of roll angle phi(t) [rad] (mean removed by the caller if needed).
+    """Decay analysis of a free-roll time history.
 
-    min_amplitude [rad]: ignore extrema below it (noise floor); default 2 % of the first peak."""
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s] (at least 10).
+    phi : array_like
+        Roll angle [rad] (mean removed by the caller if needed).
+    cubic : bool
+        Fit the cubic term b3 too.
+    min_amplitude : float, optional
+        Ignore extrema below it [rad] (noise floor); default 2 % of the first peak.
+    direct : bool
+        Also regress the equation of motion (when sampled at least 20 times a period).
+
+    Returns
+    -------
+    DecayAnalysis
+    """
     t = np.asarray(t, float)
     phi = np.asarray(phi, float)
     if t.ndim != 1 or t.shape != phi.shape or t.size < 10:
@@ -149,8 +162,29 @@ def analyse(t, phi, cubic=False, min_amplitude=None, direct=True):
 
 
 def synthetic_decay(b1, b2, omega0, phi0, duration, b3=0.0, dt=None, rtol=1e-11, atol=1e-13):
-    """A free decay of the model equation integrated with scipy (DOP853) at tight tolerance:
-    (t, phi) sampled every dt (default T0/100), released from rest at phi0."""
+    """A free decay of the model equation, integrated with scipy (DOP853) at tight tolerance.
+
+    Parameters
+    ----------
+    b1, b2 : float
+        Linear [1/s] and quadratic [1/rad] damping per unit virtual inertia.
+    omega0 : float
+        Undamped natural frequency [rad/s].
+    phi0 : float
+        Initial roll [rad], released from rest.
+    duration : float
+        Length of the record [s].
+    b3 : float
+        Cubic damping [s/rad^2].
+    dt : float, optional
+        Sampling interval [s]; default T0/100.
+    rtol, atol : float
+        Integrator tolerances.
+
+    Returns
+    -------
+    (t, phi) : sample times [s] and roll [rad]
+    """
     from scipy.integrate import solve_ivp
 
     dt = 2 * np.pi / omega0 / 100 if dt is None else dt

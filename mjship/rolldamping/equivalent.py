@@ -1,16 +1,10 @@
 """Equivalent linearisation of nonlinear roll damping and the frequency-domain hook.
 
 Roll damping moment (opposing roll; phi_dot the roll velocity):
-    M = -(B1 phi_dot + B2 phi_dot |phi_dot| + B3 phi_dot^3)
-
-For harmonic roll phi = phi_a cos(omega t), the linear coefficient dissipating the same energy
-per cycle (Himeno 1981 eq. 15, Lin & Kuang 2008 eq. 15; seed 002 sect. 3.3) is
-
-    B_eq = B1 + (8 / 3 pi) omega phi_a B2 + (3 / 4) omega^2 phi_a^2 B3.
-
-Work per cycle of each term: int B1 phi_dot^2 dt = pi B1 omega phi_a^2, int B2 |phi_dot|^3 dt =
-(8/3) B2 omega^2 phi_a^3, int B3 phi_dot^4 dt = (3 pi / 4) B3 omega^3 phi_a^4; divided by
-pi omega phi_a^2 they give the three terms above.
+M = -(B1 phi_dot + B2 phi_dot |phi_dot| + B3 phi_dot^3); for harmonic roll phi = phi_a cos(omega t)
+the linear coefficient dissipating the same energy per cycle is
+B_eq = B1 + (8 / 3 pi) omega phi_a B2 + (3 / 4) omega^2 phi_a^2 B3 (Himeno 1981 eq. 15; Lin &
+Kuang 2008 eq. 15; Vredeveldt & Journee 1993 sect. 3.3). Derivation: docs/theory/roll_damping.md.
 """
 from __future__ import annotations
 
@@ -22,10 +16,23 @@ ROLL = 3  # index of roll in DOF_NAMES
 
 
 def equivalent_linear(omega, phi_a, b1=0.0, b2=0.0, b3=0.0):
-    """B_eq = B1 + 8/(3 pi) omega phi_a B2 + 3/4 omega^2 phi_a^2 B3 (Himeno eq. 15).
+    """Equivalent linear damping B_eq = B1 + 8/(3 pi) omega phi_a B2 + 3/4 omega^2 phi_a^2 B3
+    (Himeno 1981 eq. 15).
 
-    A zero amplitude is allowed only when B2 = B3 = 0 (otherwise the nonlinear terms' share is
-    undefined by the caller's intent); a negative one is an error."""
+    Parameters
+    ----------
+    omega : array_like
+        Roll frequency [rad/s], > 0.
+    phi_a : array_like
+        Roll amplitude [rad], >= 0.
+    b1, b2, b3 : float
+        Linear [N m s/rad], quadratic [N m s^2/rad^2] and cubic [N m s^3/rad^3] coefficients.
+
+    Returns
+    -------
+    numpy.ndarray
+        B_eq [N m s/rad].
+    """
     omega = np.asarray(omega, dtype=float)
     phi_a = np.asarray(phi_a, dtype=float)
     if np.any(phi_a < 0) or np.any(~np.isfinite(phi_a)):
@@ -36,10 +43,28 @@ def equivalent_linear(omega, phi_a, b1=0.0, b2=0.0, b3=0.0):
 
 
 def fit_velocity_form(b_eq, omega, phi_a, cubic=False):
-    """Inverse of :func:`equivalent_linear`: least-squares (B1, B2[, B3]) from equivalent linear
-    values b_eq(phi_a) at one frequency. Exact when b_eq follows the form (Ikeda's friction,
-    lift and wave are linear, eddy is quadratic, the bilge-keel normal force linear + quadratic);
-    for the bilge-keel hull pressure it is the best such form over the amplitudes given."""
+    """Inverse of :func:`equivalent_linear`: least-squares velocity-form coefficients.
+
+    Exact when b_eq follows the form (Ikeda's friction, lift and wave are linear, eddy is
+    quadratic, the bilge-keel normal force linear + quadratic); for the bilge-keel hull pressure
+    it is the best such form over the amplitudes given.
+
+    Parameters
+    ----------
+    b_eq : array_like
+        Equivalent linear damping at each amplitude [N m s/rad].
+    omega : float
+        The (single) roll frequency [rad/s].
+    phi_a : array_like
+        Roll amplitudes [rad], > 0.
+    cubic : bool
+        Fit B3 too.
+
+    Returns
+    -------
+    tuple of float
+        (B1, B2[, B3]).
+    """
     b_eq = np.asarray(b_eq, float)
     phi_a = np.asarray(phi_a, float)
     if np.any(phi_a <= 0):
@@ -75,12 +100,28 @@ class RollDampingHook:
         self.phi_floor = float(phi_floor)
 
     def roll_damping(self, omega, phi_a):
+        """B_eq [N m s/rad] at frequency omega [rad/s] and roll amplitude |phi_a| [rad] (at least
+        ``phi_floor``)."""
         phi_a = np.maximum(np.abs(phi_a), self.phi_floor)
         if self.function is not None:
             return np.asarray(self.function(omega, phi_a), float)
         return equivalent_linear(omega, phi_a, self.b1, self.b2, self.b3)
 
     def damping(self, omega, motion_amplitudes):
+        """Damping matrix with only the roll-roll entry.
+
+        Parameters
+        ----------
+        omega : float
+            Frequency [rad/s].
+        motion_amplitudes : array_like
+            (..., 6) complex or real motion amplitudes (roll [rad] at index 3).
+
+        Returns
+        -------
+        numpy.ndarray
+            (..., 6, 6) damping about G [N m s/rad in the roll entry].
+        """
         amp = np.asarray(motion_amplitudes)
         if amp.shape[-1] != 6:
             raise InputError("needs the 6 motion amplitudes", field="motion_amplitudes", value=amp.shape)
@@ -90,9 +131,28 @@ class RollDampingHook:
 
 
 def from_ikeda(hull, keels=None, speed=0.0, wave_damping=0.0, include_wave=False, **kw):
-    """A :class:`RollDampingHook` whose B_eq is Ikeda's viscous damping (friction + eddy + lift +
-    bilge keel) at each (omega, phi_a); the wave part is normally the strip theory's own B44 in
-    the RAO solver, so it is added only with include_wave=True."""
+    """A :class:`RollDampingHook` whose B_eq is Ikeda's damping at each (omega, phi_a).
+
+    Parameters
+    ----------
+    hull : mjship.rolldamping.ikeda.HullStrips
+        The hull.
+    keels : mjship.rolldamping.ikeda.BilgeKeelStrips, optional
+        Bilge keels (None: naked hull).
+    speed : float
+        Ship speed [m/s].
+    wave_damping : float or callable
+        B_W0 at zero speed [N m s/rad] (see :func:`mjship.rolldamping.ikeda.ikeda`).
+    include_wave : bool
+        Add the wave component; normally the strip theory's own B44 provides it in the RAO
+        solver, so only the viscous part (friction + eddy + lift + bilge keel) is returned.
+    **kw
+        Further arguments of :func:`mjship.rolldamping.ikeda.ikeda`.
+
+    Returns
+    -------
+    RollDampingHook
+    """
     from mjship.rolldamping.ikeda import ikeda
 
     def f(omega, phi_a):

@@ -1,28 +1,12 @@
-"""Ikeda's component method for the roll damping of a ship (Ikeda, Himeno & Tanaka 1978, "A
-prediction method for ship roll damping", Univ. Osaka Pref. report 00405; the algorithm as written
-out in seed 002, Vredeveldt & Journee 1993, sect. 3.3, with its numerical limits; forward-speed
-corrections and the lift component after Himeno 1981, "Prediction of ship roll damping - state of
-the art", Univ. Michigan report 239, sect. 3).
+"""Ikeda's component method for the roll damping of a ship (Ikeda, Himeno & Tanaka 1978; the
+algorithm as programmed in Vredeveldt & Journee 1993 sect. 3.3, with its numerical limits;
+forward-speed corrections and the lift component after Himeno 1981 sect. 3).
 
 Every component is an equivalent linear damping coefficient B [N m s/rad] about the roll axis
-through G, for harmonic roll phi = phi_a cos(omega t): the linear coefficient that dissipates the
-same energy per cycle as the component's own nonlinear law (seed 002 eq. for b44_v^(1);
-:mod:`mjship.rolldamping.equivalent`). The roll moment is M = -B phi_dot (it opposes roll).
-
-Sign convention (DYNING's, seed 002): OG = height of G above the calm waterline, positive up
-(Ikeda and Himeno measure OG downwards; their formulas are rewritten here with OG -> -OG).
-
-Components
-    friction  B_F   Kato's skin friction of the rolling hull (3-D), Tamiya's speed factor
-    eddy      B_E   separation at the naked hull, per section (Lewis forms), Ikeda's speed factor
-    lift      B_L   the hull as a low-aspect-ratio wing at forward speed
-    wave      B_W   from strip theory (an input, B_W0 at zero speed) with Ikeda's speed factor
-    bk_normal B_BKN normal force on the bilge keels (drag of a flat plate at KC number)
-    bk_hull   B_BKH pressure on the hull created by the bilge keels
-
-Numerical limits (seed 002 sect. 3.3 and Journee's Lewis validity, via mjship.strip.lewis):
-sigma <= 0.999 and the Lewis (H0, sigma) range; OG >= -sigma_s d_s in each section (G not
-below the section's "area centre" depth, where sigma' of the eddy formula would turn negative).
+through G for harmonic roll phi = phi_a cos(omega t); the roll moment is M = -B phi_dot.
+OG = height of G above the calm waterline, positive up (Ikeda and Himeno measure it down).
+Components: friction, eddy, lift, wave, bk_normal, bk_hull (:data:`COMPONENTS`). Equations,
+sources and limits: docs/theory/roll_damping.md.
 """
 from __future__ import annotations
 
@@ -53,7 +37,7 @@ class HullStrips:
     x, dx: station positions and strip lengths (integration weights) [m]; beam, draft: sectional
     waterline beam B_s and draft d_s [m]; sigma: area coefficient A_s/(B_s d_s); length (L), beam
     (B), draft (mean d), cb, cm: main particulars; og: OG, G above the calm waterline [m];
-    wetted_surface: S_f [m^2] (default: Kato's approximation L (1.7 d + C_B B), seed 002)."""
+    wetted_surface: S_f [m^2] (default: Kato's approximation L (1.7 d + C_B B))."""
 
     x: np.ndarray
     dx: np.ndarray
@@ -87,12 +71,14 @@ class HullStrips:
 
     @property
     def sf(self):
+        """Wetted surface S_f [m^2]: ``wetted_surface`` or Kato's L (1.7 d + C_B B)."""
         if self.wetted_surface is not None:
             return float(self.wetted_surface)
         return self.length * (1.7 * self.draft + self.cb * self.beam)
 
     @property
     def displacement_volume(self):
+        """Displacement volume [m^3]: ``volume`` or sum B_s d_s sigma_s dx."""
         if self.volume is not None:
             return float(self.volume)
         return float(np.sum(self.beam_s * self.draft_s * self.sigma_s * self.dx))
@@ -120,7 +106,7 @@ class BilgeKeelStrips:
 
 
 def kinematic_viscosity(rho):
-    """Sea-water kinematic viscosity from density (seed 002, "eliminating the temperature"):
+    """Sea-water kinematic viscosity from density (Vredeveldt & Journee 1993, "eliminating the temperature"):
     nu 1e6 = 1.063 + 0.1039 (rho - 1025) + 0.02602 (rho - 1025)^2 (rho in kg/m^3); fresh water
     for rho < 1012 is not covered by this fit and returns conventions.NU_SEA scaled by 1.14/1.19."""
     rho = float(rho)
@@ -131,7 +117,7 @@ def kinematic_viscosity(rho):
 
 # ---------------------------------------------------------------------------------- friction
 def friction(hull: HullStrips, omega, phi_a, speed=0.0, rho=RHO_SEA, nu=None, turbulent=True):
-    """Frictional component B_F (Kato 1958; seed 002 "Friction damping"; speed factor of Tamiya
+    """Frictional component B_F (Kato 1958; Vredeveldt & Journee 1993 "Friction damping"; speed factor of Tamiya
     & Komura as given by Himeno 1981 eq. 20):
 
         r_f = [(0.887 + 0.145 C_B) S_f / L + 2 OG] / pi           (OG up-positive)
@@ -156,7 +142,7 @@ def friction(hull: HullStrips, omega, phi_a, speed=0.0, rho=RHO_SEA, nu=None, tu
 
 # ---------------------------------------------------------------------------------- eddy
 def bilge_radius(beam, draft, sigma):
-    """Ikeda's bilge radius of a section (seed 002 eq. 21; Himeno 1981 eq. 27):
+    """Ikeda's bilge radius of a section (Vredeveldt & Journee 1993 eq. 21; Himeno 1981 eq. 27):
     R_b = 2 d sqrt(H0 (sigma - 1) / (pi - 4)), limited to d when H0 > 1 and to B/2 when H0 < 1."""
     beam, draft, sigma = np.broadcast_arrays(*(np.asarray(a, float) for a in (beam, draft, sigma)))
     h0 = beam / (2 * draft)
@@ -167,7 +153,7 @@ def bilge_radius(beam, draft, sigma):
 
 
 def lewis_sigma(beam, draft, sigma):
-    """The area coefficient as clamped into Journee's Lewis range and to sigma <= 0.999 (seed 002;
+    """The area coefficient as clamped into Journee's Lewis range and to sigma <= 0.999 (Vredeveldt & Journee 1993;
     the same clamp as mjship.strip.lewis.lewis_coefficients), so every formula of a section
     sees the form whose a1, a3 it uses."""
     h0 = np.clip(np.asarray(beam, float) / (2 * np.asarray(draft, float)), H0_MIN, H0_MAX)
@@ -176,12 +162,12 @@ def lewis_sigma(beam, draft, sigma):
 
 
 def _og_clamped(og, draft, sigma):
-    """Seed 002 limit: OG >= -sigma_s d_s (G no deeper than sigma d below the waterline)."""
+    """Vredeveldt & Journee 1993 limit: OG >= -sigma_s d_s (G no deeper than sigma d below the waterline)."""
     return np.maximum(og, -sigma * draft * (1.0 - 1e-9))
 
 
 def eddy_coefficient(beam, draft, sigma, og):
-    """Ikeda's (1978) sectional eddy coefficient C_R for zero speed (seed 002 "Eddy damping";
+    """Ikeda's (1978) sectional eddy coefficient C_R for zero speed (Vredeveldt & Journee 1993 "Eddy damping";
     Himeno 1981 eqs. 24-33), from the Lewis form of the section (mjship.strip.lewis, clamped):
 
         C_R = (r_max/d)^2 C_p [(1 - f1 R_b/d)(1 + OG/d - f1 R_b/d) + f2 (H0 - f1 R_b/d)^2]
@@ -238,7 +224,7 @@ def eddy_coefficient(beam, draft, sigma, og):
 
 
 def eddy(hull: HullStrips, omega, phi_a, speed=0.0, rho=RHO_SEA):
-    """Eddy-making component B_E (Ikeda 1978; seed 002 "Eddy damping"):
+    """Eddy-making component B_E (Ikeda 1978; Vredeveldt & Journee 1993 "Eddy damping"):
     B'_E0 = (4 / 3 pi) rho d_s^4 omega phi_a C_R per unit length, B_E0 = sum B'_E0 dx, and the
     forward-speed reduction of Ikeda (Himeno 1981 eq. 34): B_E = B_E0 (0.04 K)^2 / (1 + (0.04 K)^2),
     K = L omega / U. Quadratic in roll velocity (B_E proportional to omega phi_a)."""
@@ -291,7 +277,7 @@ def wave_speed_factor(omega, speed, draft, g=G):
 # ---------------------------------------------------------------------------------- bilge keels
 def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho=RHO_SEA):
     """Sectional bilge-keel damping per unit length for a PAIR of keels (Ikeda 1979 as written in
-    seed 002 "Bilge keel damping", eqs. 21-24; Himeno 1981 eqs. 39-49). Returns (B'_N, B'_H).
+    Vredeveldt & Journee 1993 "Bilge keel damping", eqs. 21-24; Himeno 1981 eqs. 39-49). Returns (B'_N, B'_H).
 
     Normal force:  B'_N = (8 / 3 pi) rho r^3 b omega phi_a f^2 C_D,
                    C_D = 22.5 b / (pi r phi_a f) + 2.4,  f = 1 + 0.3 exp(-160 (1 - sigma))
@@ -303,8 +289,8 @@ def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho
                    m8 = m7 + 0.414 m1 (S_0 > pi R_b/4) else m7 + 1.414 m1 (1 - cos(S_0/R_b)),
                    A = (m3 + m4) m8 - m7^2,
                    B = m4^3/(3 (H0 - 0.215 m1)) + (1 - m1)^2 (2 m3 - m2)/(6 (1 - 0.215 m1)) + m1 (m3 m5 + m4 m6).
-    (The seed's OCR reads 0.414 in the second m8 branch; 1.414 makes m8 continuous at
-    S_0 = pi R_b / 4, as in Himeno 1981.) b = keel height, r = distance from the roll axis."""
+    (Ikeda's m8 as printed in Vredeveldt & Journee 1993 reads 0.414 in the second branch; 1.414
+    is taken, for continuity of m8 at S_0 = pi R_b / 4, as in Himeno 1981.) b = keel height, r = distance from the roll axis."""
     args = np.broadcast_arrays(*(np.asarray(a, float) for a in
                                  (beam, draft, sigma, og, height, r_bk, omega, phi_a)))
     beam, draft, sigma, og, b, r, omega, phi_a = args
@@ -338,7 +324,7 @@ def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho
 
 def bilge_keel_radius(beam, draft, sigma, og):
     """Ikeda's estimate of the distance from the roll axis to a keel fitted at the bilge
-    (seed 002 eq. 24): r_bk = d sqrt((H0 - 0.293 R_b/d)^2 + (1 + OG/d - 0.293 R_b/d)^2)."""
+    (Vredeveldt & Journee 1993 eq. 24): r_bk = d sqrt((H0 - 0.293 R_b/d)^2 + (1 + OG/d - 0.293 R_b/d)^2)."""
     beam, draft, sigma, og = np.broadcast_arrays(*(np.asarray(a, float) for a in (beam, draft, sigma, og)))
     rb = bilge_radius(beam, draft, lewis_sigma(beam, draft, sigma))
     h0 = beam / (2 * draft)
@@ -379,17 +365,31 @@ class IkedaResult:
 
     @property
     def bilge_keel(self):
+        """B_BKN + B_BKH [N m s/rad]."""
         return self.bk_normal + self.bk_hull
 
     @property
     def viscous(self):
+        """Friction + eddy + lift + bilge keels [N m s/rad] (all but wave)."""
         return self.friction + self.eddy + self.lift + self.bilge_keel
 
     @property
     def total(self):
+        """All components [N m s/rad]."""
         return self.viscous + self.wave
 
     def as_dict(self, nondimensional=False):
+        """Components, ``bilge_keel`` and ``total`` as a dict of arrays.
+
+        Parameters
+        ----------
+        nondimensional : bool
+            Divide by :attr:`scale` (Ikeda's B_hat) instead of N m s/rad.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+        """
         s = self.scale if nondimensional else 1.0
         out = {k: np.asarray(getattr(self, k)) / s for k in COMPONENTS}
         out["bilge_keel"] = np.asarray(self.bilge_keel) / s

@@ -1,17 +1,12 @@
 """The simple prediction formula of Kawahara, Maekawa & Ikeda (2009/2012), "A simple prediction
 formula of roll damping of conventional cargo ships on the basis of Ikeda's method and its
-limitation", J. Shipping and Ocean Engineering 2 (2012) 201-210 (first at STAB 2009), with the
-coefficients of the authors' program Roll_Damping.for (Osaka Prefecture University, 2009-07-08).
+limitation", J. Shipping and Ocean Engineering 2 (2012) 201-210, with the coefficients of the
+authors' program Roll_Damping.for (Osaka Prefecture University, 2009-07-08).
 
-It is a regression of Ikeda's original component method over a systematic series of cargo-ship
-forms, and serves here as the published worked reference for :mod:`mjship.rolldamping.ikeda`
-(mjship/validate/checks_rolldamping.py, tests/test_rolldamping_ikeda.py). All results are Ikeda's
-non-dimensional B_hat = B44 / (rho V B^2) sqrt(B / (2 g)), equivalent linear at amplitude phi_a.
-
-Range of validity stated by the authors (checked; outside it -> InputError):
-2.5 <= B/d <= 4.5, 0.5 <= C_B <= 0.85, 0.9 <= C_M <= 0.99, -1.5 <= OG/d <= 0.2 (OG positive
-DOWN in this formula), omega_hat = omega sqrt(B / 2g) <= 1.0, 0.05 <= l_BK/L <= 0.4,
-0.01 <= b_BK/B <= 0.06.
+The published worked reference for :mod:`mjship.rolldamping.ikeda`. All results are Ikeda's
+non-dimensional B_hat = B44 / (rho V B^2) sqrt(B / (2 g)), equivalent linear at amplitude phi_a;
+OG is positive DOWN in this formula. Outside the authors' range of validity -> InputError.
+Components and range: docs/theory/roll_damping.md ("Simple formula").
 """
 from __future__ import annotations
 
