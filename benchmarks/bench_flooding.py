@@ -35,7 +35,7 @@ def main():
     ap.add_argument("--scenario", default="pontoon_flooding.toml")
     args = ap.parse_args()
     sc = Scenario.from_toml(asset_root() / "scenarios" / args.scenario)
-    sc.duration = args.duration
+    sc = sc.replace(duration=args.duration)
 
     t0 = time.perf_counter()
     sim = Simulation(sc)

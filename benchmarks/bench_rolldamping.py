@@ -23,8 +23,8 @@ def per_call(f, n):
 
 
 def main():
-    from plugins.bilge_keel_blocking import PLUGIN as Blocking
-    from plugins.roll_damping import PLUGIN as RollDamping
+    from mjship.plugins.bilge_keel_blocking import PLUGIN as Blocking
+    from mjship.plugins.roll_damping import PLUGIN as RollDamping
     ship = Ship.from_toml(asset("ships/frigate_tumblehome.toml"))
     t_strips = per_call(lambda: strips_from_ship(ship), 3)
     hull, keels = strips_from_ship(ship), keel_strips(ship)

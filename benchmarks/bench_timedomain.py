@@ -16,22 +16,18 @@ admits dt <= 0.045 s (10 steps per period, plugins/radiation.py).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-
+from mjship.assets_path import asset_root  # noqa: E402
 from mjship.cases import timedomain as td  # noqa: E402
 from mjship.geometry import hulls  # noqa: E402
 from mjship.hydrodb import load_hydrodb  # noqa: E402
 from mjship.sim.scenario import Scenario  # noqa: E402
 from mjship.sim.simulation import simulate  # noqa: E402
 
-DATA = ROOT / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 DB = DATA / "pontoon_capytaine.nc"
 WAVES = {"type": "irregular", "spectrum": "jonswap", "hs": 0.3, "tp": 3.5, "n_components": 100,
          "seed": 3, "direction_deg": 135.0, "omega_min": 0.45, "omega_max": 6.0, "ramp": 20.0,

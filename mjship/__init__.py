@@ -1,5 +1,16 @@
 """mjship: ship motions in waves (strip theory, Cummins time domain in MuJoCo, roll damping,
-flooding). See README.md and mjship/conventions.py."""
+flooding). See README.md, docs/plugins.md and mjship/conventions.py.
+
+The public API (imported on first use, so ``import mjship`` stays light):
+
+- :class:`Ship` (ship files), :class:`Scenario` (scenario files), :func:`simulate` and
+  :class:`Simulation` (the MuJoCo run);
+- the plugin interface: :class:`Plugin`, :class:`Params`, :class:`ShipState`,
+  :class:`ShipStates`, :class:`LinearTerms`, :class:`SetupContext`, :class:`SpecContext`;
+- files: :func:`load_record`, :func:`save_record`, :func:`load_hydrodb`, :func:`save_hydrodb`;
+- :class:`Sea` (waves), :class:`InputError` (every input error names file, field and value).
+"""
+import importlib
 import os
 
 # mjship's dense algebra is small (6x6 to a few hundred unknowns) and called very often; BLAS
@@ -9,3 +20,30 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 __version__ = "0.1.0"
+
+_API = {
+    "Ship": "mjship.ship", "Scenario": "mjship.sim.scenario",
+    "simulate": "mjship.sim.simulation", "Simulation": "mjship.sim.simulation",
+    "Plugin": "mjship.sim.plugin", "ShipState": "mjship.sim.plugin",
+    "ShipStates": "mjship.sim.plugin", "LinearTerms": "mjship.sim.plugin",
+    "SetupContext": "mjship.sim.plugin", "SpecContext": "mjship.sim.plugin",
+    "Params": "mjship.sim.params",
+    "load_record": "mjship.io.records", "save_record": "mjship.io.records",
+    "load_hydrodb": "mjship.hydrodb", "save_hydrodb": "mjship.hydrodb",
+    "Sea": "mjship.waves", "InputError": "mjship.errors",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    module = _API.get(name)
+    if module is None:
+        raise AttributeError(f"module 'mjship' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

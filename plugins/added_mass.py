@@ -11,7 +11,7 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 class AddedMass(Plugin):

@@ -47,7 +47,7 @@ import numpy as np
 from mjship.errors import InputError
 from mjship.rolldamping.bilge_keel import keel_geometry, submerged_fraction, w_block, weighted_frequency
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 def _cross(a, b):
@@ -99,8 +99,8 @@ class BilgeKeelBlocking(Plugin):
         self._hist = deque()
         self._out = {}
 
-    def setup(self, sim):
-        self.sea = sim.sea
+    def setup(self, ctx):
+        self.sea = ctx.sea
         if self.sea is not None:
             omega = weighted_frequency(self.sea.amplitude, self.sea.encounter_omega)
         elif self.omega_param is not None:

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.plugin import LinearTerms, Plugin
+from mjship.sim.params import Params
 
 
 class Damping(Plugin):
@@ -42,7 +42,7 @@ class Damping(Plugin):
     def linear_terms(self):
         if self._quadratic:
             return None
-        return np.zeros(6), np.zeros((6, 6)), self.B1
+        return LinearTerms(np.zeros(6), np.zeros((6, 6)), self.B1)
 
     def force(self, t, state, x):
         nu = state.nu

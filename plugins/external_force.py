@@ -15,7 +15,7 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 class ExternalForce(Plugin):

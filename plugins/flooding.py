@@ -38,7 +38,7 @@ import numpy as np
 from mjship.errors import InputError
 from mjship.flooding.sloshing import FloodwaterBodies
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 class Flooding(Plugin):
@@ -83,19 +83,18 @@ class Flooding(Plugin):
         self._batch = None
         self._flows = None
 
-    def edit_spec(self, spec, ship):
-        self.bodies.edit_spec(spec, "hull")
+    def edit_spec(self, spec, ctx):
+        self.bodies.edit_spec(spec, ctx.hull.name)
 
-    def setup(self, sim):
-        self.sim = sim
-        self.dt = sim.dt
-        self.sea = sim.sea
-        self.bodies.bind(sim.model)
-        d = sim.data
+    def setup(self, ctx):
+        self.data = d = ctx.data
+        self.dt = ctx.dt
+        self.sea = ctx.sea
+        self.bodies.bind(ctx.model, ctx.prefix)
         R = np.zeros(9)
         mujoco.mju_quat2Mat(R, d.qpos[3:7])
         self._update(self.x0, d.qpos[:3].copy(), R.reshape(3, 3), 0.0)
-        mujoco.mj_forward(sim.model, d)
+        mujoco.mj_forward(ctx.model, d)
 
     def initial_state(self):
         return self.x0.copy()
@@ -109,7 +108,7 @@ class Flooding(Plugin):
         c_up = cs.upright_centre(vw)
         breadth = cs.free_surface_breadth(snap.n, snap.d)
         depth = vg / np.maximum(snap.area, 1e-12)
-        self.bodies.update(self.sim.data, fm.rho * vw, snap.centre - self.cog, c_up - self.cog,
+        self.bodies.update(self.data, fm.rho * vw, snap.centre - self.cog, c_up - self.cog,
                            snap.n, cs.mu, fm.rho, snap.area, breadth, depth, fm.g)
         self._snap, self._x = snap, x
         return snap
@@ -146,7 +145,7 @@ class Flooding(Plugin):
         _, p, _ = fm.air_state(x)
         s = fm.levels(vw, snap)
         out = {}
-        ang = self.bodies.angles(self.sim.data)
+        ang = self.bodies.angles(self.data)
         for i, nm in enumerate(self.cs.names):
             out[f"{nm}_volume"] = float(vw[i])
             out[f"{nm}_level"] = float(s[i]) if vw[i] > 0 else float(snap.smin[i])

@@ -60,9 +60,9 @@ class FroudeKrylov(WaveExcitation):
     def allowed(self):
         return super().allowed() | {"diffraction"}
 
-    def setup(self, sim):
-        super().setup(sim)
-        self.sea_obj = sea = sim.sea
+    def setup(self, ctx):
+        super().setup(ctx)
+        self.sea_obj = sea = ctx.sea
         self._a_sum = float(np.sum(sea.amplitude)) if sea is not None else 0.0
         faces = np.asarray(self.surface.faces)
         e = self.surface.vertices[faces]                              # (m, k, 3) body frame

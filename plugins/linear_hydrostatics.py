@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.plugin import LinearTerms, Plugin
+from mjship.sim.params import Params
 
 
 class LinearHydrostatics(Plugin):
@@ -35,13 +35,7 @@ class LinearHydrostatics(Plugin):
     def linear_terms(self):
         f0 = np.zeros(6)
         f0[2] = self.weight
-        return f0, self.C, np.zeros((6, 6))
-
-    def force(self, t, state, x):
-        f = -(self.C @ state.eta)
-        f[2] += self.weight
-        f[3:] = state.R @ f[3:]
-        return f
+        return LinearTerms(f0, self.C, np.zeros((6, 6)))
 
 
 PLUGIN = LinearHydrostatics

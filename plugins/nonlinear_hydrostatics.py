@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 class NonlinearHydrostatics(Plugin):

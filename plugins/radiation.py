@@ -60,7 +60,7 @@ from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
 from mjship.sim.plugin import Plugin
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 
 _CACHE = {}  # (file, mtime, options) -> (RadiationModel, StateSpace): one fit per database
@@ -166,8 +166,8 @@ class Radiation(Plugin):
         out[3:] = state.R @ nu[3:]
         return out
 
-    def setup(self, sim):
-        dt = float(sim.dt)
+    def setup(self, ctx):
+        dt = float(ctx.dt)
         self.dt = dt
         if self.form == "statespace":
             lim = self.ss.max_dt()
@@ -175,7 +175,7 @@ class Radiation(Plugin):
                 raise InputError(
                     f"time step too large for the fitted radiation model: its fastest mode "
                     f"(|pole| {np.abs(self.ss.poles).max():.3g} rad/s) needs dt <= {lim:.3g} s "
-                    "(10 steps per period)", file=getattr(sim.scenario, "file", None),
+                    "(10 steps per period)", file=ctx.scenario_file,
                     field="dt", value=dt)
             self.Phi, self.G0, self.G1 = self.ss.discretize(dt)
             # the fitted model is about the database's point: wrap it with T; and
@@ -194,7 +194,7 @@ class Radiation(Plugin):
                 raise InputError(
                     f"time step too large for the convolution of K(t): the database reaches "
                     f"{wN:.3g} rad/s, which needs dt <= pi/(4 omega_N) = {np.pi / (4 * wN):.3g} s",
-                    file=getattr(sim.scenario, "file", None), field="dt", value=dt)
+                    file=ctx.scenario_file, field="dt", value=dt)
             n = int(np.ceil(self.model.t_max / dt))
             tk = dt * np.arange(n + 1)
             K = self.model.K_at(tk)

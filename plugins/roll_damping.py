@@ -29,7 +29,7 @@ import numpy as np
 from mjship.errors import InputError
 from mjship.rolldamping.equivalent import fit_velocity_form
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 
 _ALL = ("friction", "eddy", "lift", "wave", "bk_normal", "bk_hull")
 _DEFAULT = ("friction", "eddy", "lift", "bk_normal", "bk_hull")

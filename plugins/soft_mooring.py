@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from mjship.errors import InputError
-from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.plugin import LinearTerms, Plugin
+from mjship.sim.params import Params
 
 _DOFS = (0, 1, 5)
 
@@ -43,12 +43,7 @@ class SoftMooring(Plugin):
         self.D[_DOFS, _DOFS] = 2 * zeta * M * w
 
     def linear_terms(self):
-        return np.zeros(6), self.K, self.D
-
-    def force(self, t, state, x):
-        f = -(self.K @ state.eta) - self.D @ state.nu
-        f[3:] = state.R @ f[3:]
-        return f
+        return LinearTerms(np.zeros(6), self.K, self.D)
 
 
 PLUGIN = SoftMooring

@@ -36,7 +36,7 @@ import numpy as np
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
 from mjship.sim.plugin import Plugin
-from mjship.plugins._params import Params
+from mjship.sim.params import Params
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
 
 _MIRROR = np.array([1, -1, 1, -1, 1, -1], float)
@@ -136,10 +136,9 @@ class WaveExcitation(Plugin):
     def allowed(self):
         return {"hydrodb", "variable", "dofs", "symmetric", "position", "speed"}
 
-    def setup(self, sim):
-        sea = sim.sea
-        self.sim = sim
-        file = getattr(sim.scenario, "file", None)
+    def setup(self, ctx):
+        sea = ctx.sea
+        file = ctx.scenario_file
         self.n_states = 0
         if sea is None:
             self.Xr = None
@@ -156,7 +155,7 @@ class WaveExcitation(Plugin):
             raise InputError(f"HydroDB forward speed {U_db} m/s differs from the sea's frame "
                              f"speed {sea.frame_speed} m/s", file=file, field="waves.frame_speed",
                              value=sea.frame_speed)
-        check_dt_for_sea(sea, sim.dt, file)
+        check_dt_for_sea(sea, ctx.dt, file)
         X = interpolate_excitation(ds, sea.omega, sea.direction, self.var, self.symmetric,
                                    file=file, field="waves")
         # phase reference: G's horizontal position in the database frame; move to G
@@ -169,7 +168,7 @@ class WaveExcitation(Plugin):
         self.we = sea.encounter_omega
         self.phi = sea.phase
         self.sea = sea
-        self.ref0 = np.array([sim.eq[0], sim.eq[1]]) if hasattr(sim, "eq") else np.zeros(2)
+        self.ref0 = np.array(ctx.equilibrium[:2], float)
         self.c0 = self.kx * self.ref0[0] + self.ky * self.ref0[1] + self.phi
         self._n = sea.n_components
         self._cs = np.empty(2 * self._n)

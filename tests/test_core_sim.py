@@ -229,8 +229,14 @@ def test_linear_terms_path_equals_force_path():
     from mjship.plugins.linear_hydrostatics import LinearHydrostatics
 
     class ViaForce(LinearHydrostatics):
+        """The same terms evaluated every step as a wrench (moment about the earth axes)."""
+
         def linear_terms(self):
             return None
+
+        def force(self, t, state, x):
+            q = LinearHydrostatics.linear_terms(self).generalised(state.eta, state.nu)
+            return np.concatenate((q[:3], state.R @ q[3:]))
 
     class DampViaForce(Damping):
         def linear_terms(self):

@@ -1,7 +1,6 @@
 """The flooding plugin in the MuJoCo core: static heel against residual GZ, the pontoon run's
 conservation, capsize ending a run."""
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,8 +9,9 @@ from mjship.flooding.residual import residual_gz
 from mjship.sim.scenario import Scenario
 from mjship.sim.simulation import simulate
 from mjship.ship import Ship
+from mjship.assets_path import asset_root
 
-ASSETS = Path(__file__).resolve().parents[1] / "assets"
+ASSETS = asset_root()
 
 PONTOON_STATIC = """
 [ship]
@@ -80,7 +80,7 @@ def test_pontoon_run_conserves_water_and_heels(tmp_path):
     text = (ASSETS / "scenarios" / "pontoon_flooding.toml").read_text()
     sc = Scenario.from_toml_text(text, file=str(ASSETS / "scenarios" / "pontoon_flooding.toml"),
                                  base_dir=ASSETS / "scenarios")
-    sc.duration = 4.0
+    sc = sc.replace(duration=4.0)
     ds, sim = simulate(sc)
     assert ds.attrs["event"] == "completed"
     cons = ds["out_flooding_conservation"].values

@@ -1,5 +1,4 @@
 """`mjship coefficients` and `mjship rao`: files written, readable, consistent with each other."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -7,8 +6,9 @@ import xarray as xr
 
 from mjship.cli import main
 from mjship.hydrodb import load_hydrodb, merge_complex_values
+from mjship.assets_path import asset_root
 
-SHIP = Path(__file__).resolve().parents[1] / "assets" / "ships" / "dyning_pontoon.toml"
+SHIP = asset_root() / "ships" / "dyning_pontoon.toml"
 FAST = ["--omega", "0.5", "3.0", "4", "--stations", "3", "--method", "lewis", "--panels", "16"]
 
 

@@ -1,6 +1,5 @@
 """Frequency-domain solver: closed-form 1-DOF responses, Capytaine's RAO, equivalent
 linearisation, point kinematics and response statistics."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,8 +8,9 @@ from mjship.errors import InputError
 from mjship.frequency import point_motion, relative_motion, response_spectrum, \
     response_statistics, solve_rao
 from mjship.hydrodb import load_hydrodb, make_hydrodb
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 
 
 def _heave_db(w, m=2.0e6, a=1.0e6, b=3.0e5, c=4.0e6, f=1.0e6 + 2.0e5j):

@@ -1,5 +1,4 @@
 """HydroDB: netCDF round trip with split complex values, Capytaine files as HydroDBs."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,8 +7,9 @@ import xarray as xr
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
 from mjship.hydrodb import load_hydrodb, make_hydrodb, matrix, save_hydrodb, stack_speeds
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 
 
 def _db(speed=0.0, seed=0):

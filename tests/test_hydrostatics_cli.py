@@ -1,13 +1,13 @@
 """`mjship hydrostatics` command (issue 2 item 4)."""
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from mjship.cli import main
+from mjship.assets_path import asset_root
 
-BOX = Path(__file__).resolve().parents[1] / "assets" / "ships" / "box_barge.toml"
+BOX = asset_root() / "ships" / "box_barge.toml"
 
 
 def test_cli_json_box_barge(capsys):

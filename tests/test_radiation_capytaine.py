@@ -1,6 +1,5 @@
 """Radiation memory from a Capytaine 3.0 database (assets/hydrodb/capytaine/pontoon_capytaine.nc, the DYNING
 pontoon, coarse mesh): Ogilvie consistency, A_inf, the state-space fit, the plugin's checks."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,8 +7,9 @@ import pytest
 from mjship import radiation as rad
 from mjship.errors import InputError
 from mjship.hydrodb import load_hydrodb
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 SWAY, HEAVE, ROLL, PITCH = 1, 2, 3, 4
 
 

@@ -80,7 +80,7 @@ def test_flooding_run_shows_its_water(tmp_path):
 
     path = asset("scenarios/pontoon_flooding.toml")
     sc = Scenario.from_toml_text(path.read_text(), file=str(path), base_dir=path.parent)
-    sc.duration = 3.0
+    sc = sc.replace(duration=3.0)
     ds, _ = simulate(sc)
     v = ds["out_flooding_wing_sb_volume"].values
     assert v[0] == 0 and v[-1] > 0.02

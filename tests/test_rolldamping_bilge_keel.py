@@ -116,7 +116,7 @@ def _state(s, roll_rate, roll=0.0):
 
 @pytest.mark.parametrize("pressure", ["stagnation", "total"])
 def test_blocking_moment_opposes_roll(pressure):
-    from plugins.bilge_keel_blocking import PLUGIN
+    from mjship.plugins.bilge_keel_blocking import PLUGIN
     s = ship_with(KEEL.replace("root = [[-25.0, 8.0, 1.0], [25.0, 8.0, 1.0]]", "angle_deg = 35.0"))
     p = PLUGIN(s, {"pressure": pressure, "theta_m_deg": 10.0, "omega": 0.5})
     p.setup(type("Sim", (), {"sea": None})())

@@ -29,7 +29,7 @@ def test_keels_on_frigate_and_ikeda_forms(pair):
     from mjship.rolldamping.bilge_keel import keel_geometry
     from mjship.rolldamping.hull import keel_strips, strips_from_ship
     from mjship.rolldamping.ikeda import ikeda
-    from plugins.roll_damping import PLUGIN
+    from mjship.plugins.roll_damping import PLUGIN
     th = pair[0]
     g = keel_geometry(th)
     assert g.total_length == pytest.approx(2 * 102.67, rel=0.01)

@@ -3,15 +3,15 @@ using the stored Capytaine fixture (assets/hydrodb/capytaine/wigley_capytaine.nc
 KG 0.5 m, k_yy = 0.25 L; ~500 panels) so that no BEM runs here. The full-size side-by-side check
 is ``mjship validate strip_wigley_vs_capytaine``. Tolerances as issue 4: strip theory lacks the
 3-D end effects, 5 % for lambda/L >= 2 and 10 % for 1 <= lambda/L < 2."""
-from pathlib import Path
 
 import numpy as np
 
 from mjship.frequency import solve_rao
 from mjship.hydrodb import load_hydrodb
 from mjship.strip.strip3d import wigley_model
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 
 
 def test_wigley_heave_pitch_raos_match_capytaine():

@@ -3,7 +3,6 @@ in beam waves with Lewis sections as SEAWAY: natural roll period, long-wave sway
 table as SEAWAY computed it (relative-motion loads with relative roll), and why exact potential
 flow cannot give its short-wave roll. The full comparison is ``mjship validate
 strip_dyning_pontoon_table_6_1``."""
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,9 +11,9 @@ from mjship.rolldamping.equivalent import critical_roll_damping
 from mjship.frequency import solve_rao
 from mjship.ship import Ship
 from mjship.strip.strip3d import box_model
+from mjship.assets_path import asset_root
 
-ROOT = Path(__file__).resolve().parents[1]
-REF = ROOT / "assets" / "reference" / "dyning_table_6_1.csv"
+REF = asset_root() / "reference" / "dyning_table_6_1.csv"
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +21,7 @@ def setup():
     if not REF.exists():
         pytest.skip("reference table not available")
     ref = np.loadtxt(REF, delimiter=",", comments="#", skiprows=3, usecols=range(7))
-    ship = Ship.from_toml(ROOT / "assets" / "ships" / "dyning_pontoon.toml")
+    ship = Ship.from_toml(asset_root() / "ships" / "dyning_pontoon.toml")
     M = np.zeros((6, 6))
     M[:3, :3] = ship.mass * np.eye(3)
     M[3:, 3:] = ship.inertia
@@ -99,7 +98,7 @@ def test_roll_moment_obeys_haskind_newman():
     halving with 128 panels)."""
     from mjship.validate.checks_strip import haskind_newman_amplitude
 
-    ship = Ship.from_toml(ROOT / "assets" / "ships" / "dyning_pontoon.toml")
+    ship = Ship.from_toml(asset_root() / "ships" / "dyning_pontoon.toml")
     w = np.arange(1.0, 5.01, 0.5)
     model = box_model(3.0, 2.1, 0.625, ship.cog, n_stations=3, method="closefit", n_panels=64)
     db = model.hydrodb(w, [np.pi / 2], 0.0)

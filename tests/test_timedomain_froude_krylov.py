@@ -7,7 +7,6 @@ second-order mean (drift) force that a linear model lacks; for a floating box in
 pushes the body along the direction the waves travel (Maruo 1960: the mean drift force of a
 reflecting body is rho g a^2 / 2 times the reflected fraction, down-wave) and grows as a^2.
 """
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,8 +16,9 @@ from mjship.cases import timedomain as td
 from mjship.errors import InputError
 from mjship.sim.scenario import Scenario
 from mjship.sim.simulation import simulate
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 DB = str(DATA / "pontoon_capytaine.nc")
 SHIP = str(DATA / "pontoon.toml")
 DOFS = ["Sway", "Heave", "Roll"]

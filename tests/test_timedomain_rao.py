@@ -1,7 +1,6 @@
 """Cummins time domain in MuJoCo against the frequency domain of the same linear equations
 (mjship.frequency.solve_rao with the database's A, B, C, F): pontoon, beam seas, sway and roll.
 """
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,9 @@ from mjship.geometry import hulls
 from mjship.hydrodb import load_hydrodb
 from mjship.sim.scenario import Scenario
 from mjship.sim.simulation import simulate
+from mjship.assets_path import asset_root
 
-DATA = Path(__file__).resolve().parents[1] / "assets" / "hydrodb" / "capytaine"
+DATA = asset_root() / "hydrodb" / "capytaine"
 DB = str(DATA / "pontoon_capytaine.nc")
 SHIP = str(DATA / "pontoon.toml")
 DOFS = ["Sway", "Heave", "Roll"]

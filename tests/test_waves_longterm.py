@@ -1,14 +1,14 @@
 """Long-term exceedance from a scatter diagram; the shipped North Atlantic table."""
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from mjship.assets_path import asset_root
 from mjship.errors import InputError
 from mjship.waves.longterm import (ScatterDiagram, cell_moments, exceedance_in_time,
                                    level_for_probability, long_term_exceedance, read_scatter)
 
-ASSET = Path(__file__).resolve().parents[1] / "assets" / "waves" / "north_atlantic_iacs34_rev2.csv"
+ASSET = asset_root() / "waves" / "north_atlantic_iacs34_rev2.csv"
 
 
 def test_asset_loads():

@@ -1,32 +1,12 @@
 """Floodwater as MuJoCo bodies: a rigid part plus an equivalent pendulum for the lowest transverse
 sloshing mode of each compartment, or the quasi-static level alone.
 
-Lowest natural frequency of the water in a rectangular tank of breadth b filled to depth h
-(Trincas, "Safety for damaged vessels...", section "Coupling between sloshing and ship motions",
-after Abramson 1966, NASA SP-106, ch. 2):
-
-    omega_1^2 = (pi g / b) tanh(pi h / b)
-
-Equivalent pendulum (Abramson 1966, ch. 6, pendulum analogy): length l = g / omega_1^2 so that it
-swings at omega_1; mass m_1 chosen so that its static swing reproduces the free-surface moment of
-the compartment, m_1 g l phi = rho mu g i phi, i.e. m_1 = rho mu i omega_1^2 / g with i the second
-moment of the free-surface area about its longitudinal centroidal axis (for a rectangle m_1/m =
-(pi b / (12 h)) tanh(pi h / b), within 2 % of Graham & Rodriguez's first-mode mass
-8 b tanh(pi h/b) / (pi^3 h) and never above 0.83 m). Free surfaces of other shapes use the
-equivalent rectangle of the same area and transverse breadth.
-
-The rest of the water, m_0 = m - m_1, is rigid with the hull. Its centre is placed so that with
-the pendulum hanging still the whole water has the exact quasi-static centre c_qs(heel, trim, V)
-of :mod:`mjship.flooding.compartments`:
-
-    c_0 = (m c_qs - m_1 p_static) / m_0
-
-In the small-angle range c_0 stays fixed (the pendulum carries the whole free-surface shift); at
-large angles c_0 takes up the non-linear rest quasi-statically. The pendulum hinges about the hull
-x axis at a tank-fixed pivot l above the upright centre of the water; its dynamic swing is the lag
-of the free surface behind the heel. Masses, pendulum length and pivot follow the water volume at
-run time through model.body_mass / body_ipos / body_pos (the hull is a free-joint tree, so MuJoCo
-takes the new masses into M and gravity at the next step; see DESIGN.md).
+Lowest natural frequency of a rectangular tank of breadth b filled to depth h:
+omega_1^2 = (pi g / b) tanh(pi h / b) (Trincas, after Abramson 1966, NASA SP-106, ch. 2); the
+pendulum (Abramson 1966, ch. 6) has length g / omega_1^2 and the mass that reproduces the
+free-surface moment; the rest of the water is rigid with the hull, placed so the whole water has
+the exact quasi-static centre. The pendulum hinges about the hull x axis. Derivation:
+docs/theory/sloshing.md.
 """
 from __future__ import annotations
 
@@ -74,8 +54,10 @@ class FloodwaterBodies:
                 b.add_joint(name=f"slosh_{nm}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[1, 0, 0],
                             armature=self._eps_i)
 
-    def bind(self, model):
-        bid = lambda n: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n)
+    def bind(self, model, prefix=""):
+        """Find the floodwater bodies in the compiled model (names as added by ``edit_spec``,
+        after the ``prefix`` the simulation core gives each plugin instance)."""
+        bid = lambda n: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, prefix + n)
         self.model = model
         self.rigid = np.array([bid(f"flood_{n}") for n in self.names], int)
         # MuJoCo skips body_ipos for bodies whose inertial frame was the body frame at compile
@@ -84,7 +66,7 @@ class FloodwaterBodies:
         if self.sloshing:
             self.pend = np.array([bid(f"slosh_{n}") for n in self.names], int)
             model.body_sameframe[self.pend] = 0
-            jid = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"slosh_{n}")
+            jid = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"{prefix}slosh_{n}")
                             for n in self.names], int)
             self.qadr = model.jnt_qposadr[jid]
             self.dadr = model.jnt_dofadr[jid]

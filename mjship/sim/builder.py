@@ -17,7 +17,8 @@ HULL = "hull"
 
 
 def principal_frame(inertia):
-    """Principal moments and the MuJoCo quaternion of the principal axes (body frame)."""
+    """Principal moments [kg m^2] and the MuJoCo quaternion of the principal axes of a 3x3
+    inertia tensor (body frame)."""
     w, V = np.linalg.eigh(inertia)
     if np.linalg.det(V) < 0:
         V[:, 0] = -V[:, 0]
@@ -27,7 +28,16 @@ def principal_frame(inertia):
 
 
 def build_spec(ship, dt=0.01, initial=None):
-    """An MjSpec of the ship floating at its equilibrium (or at `initial` pose offsets)."""
+    """An MjSpec of the ship floating at its equilibrium (or at ``initial`` pose offsets).
+
+    Parameters
+    ----------
+    ship : mjship.ship.Ship
+    dt : float
+        Time step [s].
+    initial : dict, optional
+        Offsets surge, sway, heave [m], roll, pitch, yaw [rad] from the equilibrium.
+    """
     spec = mujoco.MjSpec()
     spec.modelname = ship.name or "ship"
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
@@ -55,7 +65,8 @@ def build_spec(ship, dt=0.01, initial=None):
 
 
 def initial_pose(ship, initial=None):
-    """Position of G and orientation for the initial condition offsets (heave, angles)."""
+    """Position of G [m] (earth frame) and orientation quaternion for the initial offsets
+    ``initial`` (surge, sway, heave [m], roll, pitch, yaw [rad]) from the equilibrium."""
     ini = initial or {}
     pos = np.array([ini.get("surge", 0.0), ini.get("sway", 0.0),
                     ship.z_equilibrium + ini.get("heave", 0.0)])
@@ -64,9 +75,31 @@ def initial_pose(ship, initial=None):
     return pos, quat
 
 
-def build_model(ship, dt=0.01, initial=None, plugins=()):
-    """Compile the model, letting each plugin edit the spec first. Returns (model, spec)."""
+def build_model(ship, dt=0.01, initial=None, plugins=(), labels=None, file=None):
+    """Compile the model, letting each plugin edit the spec first.
+
+    Parameters
+    ----------
+    ship : mjship.ship.Ship
+    dt : float
+        Time step [s].
+    initial : dict, optional
+        Pose offsets from the equilibrium (see :func:`initial_pose`).
+    plugins : sequence of Plugin
+    labels : sequence of str, optional
+        Instance labels; the names each plugin adds get the prefix ``label/``.
+    file : str, optional
+        The scenario file, for error messages.
+
+    Returns
+    -------
+    (mujoco.MjModel, mujoco.MjSpec)
+    """
+    from mjship.sim.plugin import SpecContext, edit_spec_namespaced
+
     spec = build_spec(ship, dt, initial)
-    for p in plugins:
-        p.edit_spec(spec, ship)
+    hull = spec.body(HULL)
+    labels = labels or [getattr(p, "name", "plugin") for p in plugins]
+    for p, label in zip(plugins, labels):
+        edit_spec_namespaced(p, spec, SpecContext(ship, hull, label, label + "/"), file)
     return spec.compile(), spec

@@ -1,48 +1,77 @@
-"""The force-plugin protocol. The simulation core knows no force formula: everything
-hydrodynamic comes from objects of this shape, found by name (see :mod:`mjship.sim.registry`).
+"""The force-plugin interface: every hydrodynamic load reaches the hull through it.
 
-A plugin's life:
-  1. ``Plugin(ship, params, scenario)``  (params: the scenario file's table for it, already
-     parsed; raise :class:`mjship.errors.InputError` naming the field for bad values).
-  2. ``edit_spec(spec, ship)``: optional, before compile; add bodies (fins, floodwater) to the
-     :class:`mujoco.MjSpec`. The hull body is called ``"hull"``.
-  3. ``setup(sim)``: after compile; cache ids, precompute. ``sim.model``/``sim.data`` are MuJoCo's.
-  4. each step: ``force(t, state, x)`` -> 6-vector [F (earth frame), M about G (earth frame)]
-     on the hull. ``state`` is a :class:`ShipState` computed once per step by the core. ``x`` is the
-     plugin's own state vector (length ``n_states``; empty when 0).
-  5. after each step: ``advance(dt, t, state, x)`` -> new ``x``; the default is explicit Euler
-     on ``derivatives``; plugins with linear states (radiation) override it with an exact update.
-     ``state`` is the state at t (the step's start) with ``state.nu_next`` = the velocity at
-     t + dt, the one MuJoCo's semi-implicit Euler used to move the positions over the step.
-  6. ``outputs()``: optional dict name -> float of extra signals to record for this step.
+The simulation core knows no force formula. A plugin is a subclass of :class:`Plugin`, found by
+name from the scenario file (:mod:`mjship.sim.registry`); ``docs/plugins.md`` lists the shipped
+ones and shows how to write one.
 
-``linear_terms()`` may return (f0, K, D) when the plugin's force is exactly linear in the state:
-generalised force Q = f0 - K eta - D nu (translations earth frame, moments about the body axes,
-MuJoCo's free-joint coordinates). The core then sums all such plugins into one set of matrices
-and does not call their ``force`` each step (their recorded force is rebuilt from the terms).
-``force`` must return the same load (moment rotated to the earth frame) for other callers.
+Frames (the one convention of this interface)
+---------------------------------------------
+Everything a plugin returns is a *wrench*: a 6-vector [Fx, Fy, Fz, Mx, My, Mz] of the force on
+the hull [N] in the earth frame and its moment about G [N m] about the earth axes. The earth
+frame is the seakeeping frame (z up, z = 0 the calm surface, x along the mean course, moving
+with the mean forward speed U). :class:`ShipState` gives the kinematics in the same frames and
+turns forces at points into that wrench (:meth:`ShipState.wrench`). The only exception is the
+declarative linear form :class:`LinearTerms`, written in the free joint's generalised
+coordinates (see there), which the core sums into one product per step.
 
-``added_mass()`` returns a constant 6x6 matrix (about G; order surge..yaw) that the core includes
-exactly in the equations of motion, or None. It acts on the free joint's velocity nu (earth-frame
-translation, body-frame rotation): the seakeeping-frame form of Cummins's equation.
+Life of a plugin
+----------------
+1. ``Plugin(ship, params, scenario)``: parse ``params`` (the scenario's ``[[plugins]]`` table,
+   read with :class:`mjship.plugins.Params`); raise :class:`mjship.errors.InputError` naming
+   the field for a bad value. ``scenario`` is resolved and immutable.
+2. ``edit_spec(spec, ctx)``: optional, before compile: add bodies, joints, actuators (fins,
+   rudders, floodwater) to the :class:`mujoco.MjSpec`; ``ctx.hull`` is the hull body. Every
+   name added is prefixed with the instance's ``ctx.prefix`` by the core, so two instances of
+   one plugin never clash; look them up with :meth:`SetupContext.id`.
+3. ``setup(ctx)``: after compile, with a :class:`SetupContext` (dt, sea, U, model, data ids).
+4. each step: ``force(t, state, x)`` -> wrench; ``x`` the plugin's own state (``n_states``).
+5. after each step: ``advance(dt, t, state, x)`` -> new ``x`` (default: explicit Euler on
+   ``derivatives``); ``state.nu_next`` is the velocity at t + dt that MuJoCo's semi-implicit
+   Euler used to move the positions.
+6. ``outputs()`` -> {name: value} of extra signals to record (units in ``output_units``).
+
+Fast forms beside plain Python
+------------------------------
+- ``linear_terms()`` -> :class:`LinearTerms`: a force exactly linear in the state is declared as
+  data; the core sums all such plugins into one set of matrices and never calls their ``force``
+  in the step loop (the default ``force`` evaluates the terms for other callers).
+- ``force_batch(t, states, X)``: the same load for N hulls at once (:class:`ShipStates`, arrays
+  with a leading member axis). The default loops over ``force``; linear plugins get a vectorised
+  default; a plugin may override it with a numpy or compiled evaluation.
+- ``added_mass()`` -> a constant 6x6 A_inf that the core puts into the mass matrix exactly.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
+
+from mjship.errors import InputError
 
 
 @dataclass
 class ShipState:
-    """Kinematics of the hull at one instant (see :mod:`mjship.conventions` for the frames).
+    """Kinematics of the hull at one instant (frames: see the module docstring).
 
-    pos: G in the earth frame (3); R: body-to-earth rotation (3x3); euler: roll, pitch, yaw;
-    vel: velocity of G in the earth frame (3); omega: angular velocity in the body frame (3);
-    omega_earth: the same in the earth frame; eta: 6-vector of displacements from the initial
-    equilibrium [x, y, z of G minus their equilibrium values, roll, pitch, yaw];
-    nu: 6-vector [vel (earth), omega (body)], MuJoCo's free-joint velocity order;
-    acc: last step's generalised acceleration (6, same frames as nu; zeros at t = 0).
+    Attributes
+    ----------
+    t : float
+        Time [s].
+    pos : (3,) G in the earth frame [m].
+    R : (3, 3) body-to-earth rotation (x_earth = R x_body).
+    euler : (3,) roll, pitch, yaw [rad] (yaw-pitch-roll order, R = Rz Ry Rx).
+    vel : (3,) velocity of G in the earth frame [m/s].
+    omega : (3,) angular velocity in the body frame [rad/s].
+    omega_earth : (3,) the same in the earth frame [rad/s].
+    eta : (6,) displacement from the calm-water equilibrium: x, y, z of G minus their
+        equilibrium values [m], roll, pitch minus trim, yaw [rad].
+    nu : (6,) [vel (earth), omega (body)]: MuJoCo's free-joint velocity.
+    acc : (6,) last step's generalised acceleration, frames of ``nu`` (zeros at t = 0).
+    U : float
+        Mean forward speed of the seakeeping frame along +x [m/s].
+    nu_next : (6,) or None
+        ``nu`` at t + dt, set by the core before ``advance``.
     """
 
     t: float
@@ -55,55 +84,289 @@ class ShipState:
     eta: np.ndarray
     nu: np.ndarray
     acc: np.ndarray
-    nu_next: np.ndarray | None = None  # nu at t_{n+1}; set by the core before advance()
+    U: float = 0.0
+    nu_next: np.ndarray | None = None
 
     def point_velocity(self, p_body):
-        """Earth-frame velocity of body-frame points p_body (n, 3) about G."""
-        r = p_body @ self.R.T
+        """Earth-frame velocity [m/s] of body-frame points ``p_body`` (n, 3) [m from G]."""
+        r = np.asarray(p_body, float) @ self.R.T
         return self.vel + np.cross(self.omega_earth, r)
 
     def to_earth(self, p_body):
-        """Body-frame points (n, 3) to earth-frame positions."""
-        return self.pos + p_body @ self.R.T
+        """Earth-frame positions [m] of body-frame points ``p_body`` (n, 3) [m from G]."""
+        return self.pos + np.asarray(p_body, float) @ self.R.T
+
+    def wrench(self, p_body, f_earth):
+        """The wrench about G of forces acting at points of the hull.
+
+        Parameters
+        ----------
+        p_body : (3,) or (n, 3)
+            Points of application, body frame, relative to G [m].
+        f_earth : (3,) or (n, 3)
+            Forces at those points, earth frame [N].
+
+        Returns
+        -------
+        (6,) [sum F, sum r x F] earth frame [N, N m], r = R p_body.
+        """
+        p = np.atleast_2d(np.asarray(p_body, float))
+        f = np.atleast_2d(np.asarray(f_earth, float))
+        r = p @ self.R.T
+        return np.concatenate((f.sum(axis=0), np.cross(r, f).sum(axis=0)))
+
+
+@dataclass
+class ShipStates:
+    """Kinematics of N hulls (ensemble members) at one instant: :class:`ShipState`'s fields with
+    a leading member axis (``pos`` (N, 3), ``R`` (N, 3, 3), ``eta`` (N, 6), ... ``U`` (N,))."""
+
+    t: float
+    pos: np.ndarray
+    R: np.ndarray
+    euler: np.ndarray
+    vel: np.ndarray
+    omega: np.ndarray
+    omega_earth: np.ndarray
+    eta: np.ndarray
+    nu: np.ndarray
+    acc: np.ndarray
+    U: np.ndarray
+    nu_next: np.ndarray | None = None
+
+    @property
+    def n(self):
+        """Number of members."""
+        return self.pos.shape[0]
+
+    @classmethod
+    def stack(cls, states):
+        """Stack single :class:`ShipState` objects (one time) into a batch."""
+        s0 = states[0]
+        arr = lambda k: np.stack([getattr(s, k) for s in states])
+        nxt = None if s0.nu_next is None else arr("nu_next")
+        return cls(s0.t, arr("pos"), arr("R"), arr("euler"), arr("vel"), arr("omega"),
+                   arr("omega_earth"), arr("eta"), arr("nu"), arr("acc"),
+                   np.array([s.U for s in states], float), nxt)
+
+    def member(self, i):
+        """Member ``i`` as a :class:`ShipState`."""
+        return ShipState(self.t, self.pos[i], self.R[i], self.euler[i], self.vel[i],
+                         self.omega[i], self.omega_earth[i], self.eta[i], self.nu[i],
+                         self.acc[i], float(self.U[i]),
+                         None if self.nu_next is None else self.nu_next[i])
+
+
+@dataclass(frozen=True)
+class LinearTerms:
+    """A load exactly linear in the state, declared as data.
+
+    Generalised force Q = f0 - K eta - D nu in the free joint's coordinates: translations in the
+    earth frame [N], moments about the body axes [N m] (the coordinates of ``nu``, whose angular
+    part is body-fixed), ``eta`` and ``nu`` as in :class:`ShipState`. For the small angles of
+    linear seakeeping, body and earth axes coincide.
+
+    Attributes
+    ----------
+    f0 : (6,) constant part [N, N m].
+    K : (6, 6) stiffness [N/m, N m/rad, ...].
+    D : (6, 6) damping [N s/m, N m s/rad, ...].
+    """
+
+    f0: np.ndarray
+    K: np.ndarray
+    D: np.ndarray
+
+    def __iter__(self):  # (f0, K, D) = terms
+        return iter((self.f0, self.K, self.D))
+
+    def generalised(self, eta, nu):
+        """Q = f0 - K eta - D nu for (6,) or (N, 6) states."""
+        return self.f0 - eta @ self.K.T - nu @ self.D.T
+
+
+@dataclass(frozen=True)
+class SpecContext:
+    """What ``edit_spec`` gets: the ship, the hull body of the spec and the instance's names.
+
+    Attributes
+    ----------
+    ship : mjship.ship.Ship
+    hull : mujoco.MjsBody
+        The hull body (frame at G, hull axes) to attach appendages to.
+    label : str
+        The instance's label in the scenario (its record name).
+    prefix : str
+        ``label + "/"``: prepended by the core to every name the plugin adds.
+    """
+
+    ship: object
+    hull: object
+    label: str
+    prefix: str
+
+
+@dataclass(frozen=True)
+class SetupContext:
+    """What ``setup`` gets after the model is compiled.
+
+    Attributes
+    ----------
+    dt : float
+        Time step [s].
+    speed : float
+        Mean forward speed U of the seakeeping frame [m/s].
+    sea : mjship.waves.Sea or None
+        The incident sea in the seakeeping frame (None in calm water).
+    model, data : mujoco.MjModel, mujoco.MjData
+    hull_id : int
+        Body id of the hull.
+    equilibrium : (6,)
+        Calm-water equilibrium [x, y, z of G, roll, pitch (trim), yaw] [m, rad].
+    label, prefix : str
+        The instance's label and name prefix (see :class:`SpecContext`).
+    scenario_file : str
+        The scenario file, for error messages.
+    """
+
+    dt: float
+    speed: float
+    sea: object
+    model: object
+    data: object
+    hull_id: int
+    equilibrium: np.ndarray
+    label: str
+    prefix: str
+    scenario_file: str = "<string>"
+
+    def id(self, kind, name):
+        """MuJoCo id of an element this instance added in ``edit_spec``.
+
+        Parameters
+        ----------
+        kind : str
+            "body", "joint", "geom", "site", "actuator", "sensor", "tendon".
+        name : str
+            The name as the plugin gave it (without the prefix).
+        """
+        obj = getattr(mujoco.mjtObj, f"mjOBJ_{kind.upper()}")
+        i = mujoco.mj_name2id(self.model, obj, self.prefix + name)
+        if i < 0:
+            raise KeyError(f"{self.label}: no {kind} named {name!r} in the model")
+        return i
 
 
 class Plugin:
-    """Base class of force models. Subclasses set ``name`` and override ``force``."""
+    """Base class of force models: override ``force`` (or ``linear_terms``) and any hook.
+
+    Class attributes
+    ----------------
+    name : str
+        The name scenario files use.
+    n_states : int
+        Length of the plugin's own state vector.
+    force_free : bool
+        True when ``force`` is identically zero (e.g. added mass only): it is then not called.
+    output_units : dict
+        Units of the ``outputs()`` entries (name -> unit string, "1" for dimensionless).
+    """
 
     name = "plugin"
     n_states = 0
-    force_free = False  # True: force() is identically zero (e.g. added mass only); not called
+    force_free = False
+    output_units: dict = {}
 
     def __init__(self, ship, params: dict | None = None, scenario=None):
+        """Parameters: ship (:class:`mjship.ship.Ship`), params (this plugin's table of the
+        scenario file), scenario (the resolved :class:`mjship.sim.scenario.Scenario`)."""
         self.ship = ship
         self.params = dict(params or {})
         self.scenario = scenario
 
-    def edit_spec(self, spec, ship):  # noqa: D401 - optional hook
+    def edit_spec(self, spec, ctx: SpecContext):
+        """Add MuJoCo elements before compile (default: none)."""
         return None
 
-    def setup(self, sim):
+    def setup(self, ctx: SetupContext):
+        """Cache ids and precompute after compile (default: nothing)."""
         return None
 
     def added_mass(self):
+        """Constant 6x6 added mass about G [kg, kg m, kg m^2] on ``nu``, or None."""
         return None
 
-    def linear_terms(self):
+    def linear_terms(self) -> LinearTerms | None:
+        """The load as :class:`LinearTerms` when it is exactly linear in the state, else None."""
         return None
 
     def initial_state(self):
+        """Initial own state, shape (n_states,)."""
         return np.zeros(self.n_states)
 
     def force(self, t, state: ShipState, x: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
+        """Wrench on the hull at time t [s]: earth-frame force [N], moment about G [N m].
+
+        The default evaluates ``linear_terms`` (rotating the moment to the earth axes)."""
+        terms = self.linear_terms()
+        if terms is None:
+            raise NotImplementedError(f"{type(self).__name__} defines neither force nor "
+                                      "linear_terms")
+        q = LinearTerms(*terms).generalised(state.eta, state.nu)
+        return np.concatenate((q[:3], state.R @ q[3:]))
+
+    def force_batch(self, t, states: ShipStates, X: np.ndarray) -> np.ndarray:
+        """Wrenches (N, 6) on N hulls; ``X`` (N, n_states). Default: vectorised for linear
+        terms, else one ``force`` call per member."""
+        terms = self.linear_terms()
+        if terms is not None and type(self).force is Plugin.force:
+            q = LinearTerms(*terms).generalised(states.eta, states.nu)
+            return np.concatenate((q[:, :3], np.einsum("nij,nj->ni", states.R, q[:, 3:])), 1)
+        return np.stack([self.force(t, states.member(i), X[i]) for i in range(states.n)])
 
     def derivatives(self, t, state: ShipState, x: np.ndarray) -> np.ndarray:
+        """dx/dt of the own state (default: zero)."""
         return np.zeros_like(x)
 
     def advance(self, dt, t, state: ShipState, x: np.ndarray) -> np.ndarray:
+        """Own state at t + dt (default: explicit Euler on ``derivatives``)."""
         if x.size == 0:
             return x
         return x + dt * self.derivatives(t, state, x)
 
     def outputs(self) -> dict:
+        """Extra signals of the last step to record: {name: float}."""
         return {}
+
+
+# MjSpec element lists that plugins may add to; names in them are namespaced per instance
+_SPEC_LISTS = ("bodies", "joints", "geoms", "sites", "actuators", "sensors", "tendons",
+               "equalities", "cameras", "lights", "meshes")
+
+
+def _elements(spec):
+    # the lists are kept alive with the ids, so no id is reused while they are compared
+    return {k: list(getattr(spec, k)) for k in _SPEC_LISTS}
+
+
+def edit_spec_namespaced(plugin, spec, ctx: SpecContext, file=None):
+    """Run ``plugin.edit_spec`` and prefix every name it added with ``ctx.prefix``."""
+    before = _elements(spec)
+    old = {k: {id(e) for e in v} for k, v in before.items()}
+    plugin.edit_spec(spec, ctx)
+    for k in _SPEC_LISTS:
+        for e in getattr(spec, k):
+            if id(e) not in old[k] and e.name and not e.name.startswith(ctx.prefix):
+                e.name = ctx.prefix + e.name
+    seen = {}
+    for k in _SPEC_LISTS:
+        for e in getattr(spec, k):
+            if e.name and (k, e.name) in seen:
+                raise InputError(f"two MuJoCo {k} are named {e.name!r}", file=file,
+                                 field=f"plugins.{ctx.label}", value=e.name)
+            seen[(k, e.name)] = True
+    return spec
+
+
+__all__ = ["Plugin", "ShipState", "ShipStates", "LinearTerms", "SpecContext", "SetupContext",
+           "edit_spec_namespaced"]

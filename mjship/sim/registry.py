@@ -1,16 +1,19 @@
 """Finding force plugins by name.
 
 Lookup order for a scenario's ``name = "X"``:
-  1. ``"package.module:Class"``: imported directly (no registration needed);
+  1. ``"module:Class"``: the module is imported from the scenario file's folder when it is
+     there (``module.py`` or a package folder beside the scenario), else from the import path;
   2. an entry point ``X`` in the group ``mjship.plugins`` (third-party packages register there);
-  3. the module ``mjship.plugins.X`` shipped with mjship (top-level ``plugins/`` folder), whose
-     ``PLUGIN`` attribute is the class.
+  3. the module ``mjship.plugins.X`` shipped with mjship (the top-level ``plugins/`` folder),
+     whose ``PLUGIN`` attribute is the class.
 """
 from __future__ import annotations
 
 import importlib
 import importlib.metadata as md
 import pkgutil
+import sys
+from pathlib import Path
 
 from mjship.errors import InputError
 
@@ -18,22 +21,51 @@ GROUP = "mjship.plugins"
 
 
 def available():
-    """Names of the shipped and registered plugins."""
+    """Names of the shipped and registered plugins (sorted)."""
     import mjship.plugins as pkg
     names = {i.name for i in pkgutil.iter_modules(pkg.__path__) if not i.name.startswith("_")}
     names |= {ep.name for ep in md.entry_points(group=GROUP)}
     return sorted(names)
 
 
+def _import_beside(module, folder):
+    """Import ``module`` with ``folder`` first on the import path when the module lives there."""
+    if folder is not None:
+        base = Path(folder).joinpath(*module.split("."))
+        if base.with_suffix(".py").is_file() or (base / "__init__.py").is_file():
+            sys.path.insert(0, str(Path(folder)))
+            try:
+                return importlib.import_module(module)
+            finally:
+                sys.path.remove(str(Path(folder)))
+    return importlib.import_module(module)
+
+
 def find(name, file=None, field="plugins.name"):
+    """The plugin class for a scenario's plugin name.
+
+    Parameters
+    ----------
+    name : str
+        ``"module:Class"``, an entry-point name or a shipped plugin's name.
+    file : str, optional
+        The scenario file (its folder is searched for ``module``; errors name it).
+    field : str
+        The field named in errors.
+    """
     if not isinstance(name, str) or not name:
-        raise InputError("plugin name must be a non-empty string", file=file, field=field, value=name)
+        raise InputError("plugin name must be a non-empty string", file=file, field=field,
+                         value=name)
     if ":" in name:
         mod, _, attr = name.partition(":")
+        folder = None
+        if file and not str(file).startswith("<"):
+            folder = Path(file).resolve().parent
         try:
-            return getattr(importlib.import_module(mod), attr)
+            return getattr(_import_beside(mod, folder), attr)
         except (ImportError, AttributeError) as exc:
-            raise InputError(f"cannot load plugin: {exc}", file=file, field=field, value=name) from None
+            raise InputError(f"cannot load plugin: {exc}", file=file, field=field,
+                             value=name) from None
     for ep in md.entry_points(group=GROUP):
         if ep.name == name:
             return ep.load()

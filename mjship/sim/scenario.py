@@ -23,14 +23,20 @@ frame (mjship.waves ``frame_speed``); plugins read U as ``scenario.speed``.
     max_pitch_deg = 60.0
 
     [[plugins]]
-    name = "linear_hydrostatics"         # module in plugins/ or an entry point or "pkg.mod:Class"
+    name = "linear_hydrostatics"         # a shipped plugin, an entry point or "module:Class"
+    label = "hydrostatics"               # optional: its name in the record (default: name)
     # ... the plugin's own parameters
+
+A Scenario is immutable: :meth:`Scenario.replace` gives a changed copy.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -43,8 +49,41 @@ _INITIAL = {"heel_deg", "pitch_deg", "yaw_deg", "heave", "surge", "sway", "veloc
 _LIMITS = {"capsize_roll_deg", "max_pitch_deg", "max_speed"}
 
 
-@dataclass
+class PluginEntry(NamedTuple):
+    """One ``[[plugins]]`` table: the plugin's name, its parameters and its instance label."""
+
+    name: str
+    params: dict
+    label: str
+
+
+def _labels(names, given, file):
+    """Instance labels: the given ``label`` or the plugin's name (``Class`` of "module:Class"),
+    numbered from the second use on (``fin``, ``fin_2``); a given label must be unique."""
+    out = []
+    for i, (name, lab) in enumerate(zip(names, given)):
+        if lab is not None and lab in given[:i]:
+            raise InputError("two plugins have this label", file=file,
+                             field=f"plugins[{i}].label", value=lab)
+        base = lab if lab is not None else str(name).rsplit(":", 1)[-1].rsplit(".", 1)[-1]
+        label, k = base, 1
+        while label in out:
+            k += 1
+            label = f"{base}_{k}"
+        out.append(label)
+    return out
+
+
+@dataclass(frozen=True)
 class Scenario:
+    """A parsed scenario file (see the module docstring for the format).
+
+    Attributes are SI: ``duration``, ``dt``, ``record_dt`` [s]; ``initial`` offsets from the
+    equilibrium (surge, sway, heave [m], roll, pitch, yaw [rad]); ``velocity`` (6,) initial
+    ``nu``; ``speed`` U [m/s] (None until resolved by the simulation: then the sea's frame
+    speed or 0); ``plugins`` a tuple of :class:`PluginEntry`.
+    """
+
     ship_path: str
     duration: float
     dt: float
@@ -53,12 +92,16 @@ class Scenario:
     initial: dict = field(default_factory=dict)   # surge, sway, heave, roll, pitch, yaw (SI)
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(6))
     waves: dict | None = None
-    plugins: list = field(default_factory=list)   # [(name, params)]
+    plugins: tuple = ()                           # PluginEntry(name, params, label)
     limits: dict = field(default_factory=dict)
     file: str = "<string>"
     toml_text: str = ""
     speed: float | None = None                    # mean forward speed [m/s]; None: the sea's
     ship_text: str | None = None                  # inline ship (records carry it)
+
+    def replace(self, **changes):
+        """A copy with some fields changed (the scenario itself is immutable)."""
+        return dataclasses.replace(self, **changes)
 
     def resolve(self, path):
         """A path given in the scenario file, relative to that file's folder."""
@@ -67,11 +110,13 @@ class Scenario:
 
     @classmethod
     def from_toml(cls, path):
+        """Read a scenario file; errors name the file, the field and the value."""
         text = read_text(path, "scenario")
         return cls.from_toml_text(text, file=str(path), base_dir=Path(path).parent)
 
     @classmethod
     def from_toml_text(cls, text, file="<string>", base_dir="."):
+        """Parse scenario TOML text; relative paths are taken from ``base_dir``."""
         d = parse_toml(text, file)
         check_keys(d, _KEYS, file)
 
@@ -115,16 +160,23 @@ class Scenario:
             "max_speed": num(lim, "max_speed", "limits.", 1e3, True),
         }
 
-        plugins = []
         raw = d.get("plugins", [])
         if not isinstance(raw, list):
             raise InputError("must be an array of tables [[plugins]]", file=file, field="plugins")
+        names, given, params = [], [], []
         for i, p in enumerate(raw):
             if not isinstance(p, dict) or "name" not in p:
                 raise InputError("each [[plugins]] table needs a name", file=file,
                                  field=f"plugins[{i}].name")
-            params = {k: v for k, v in p.items() if k != "name"}
-            plugins.append((p["name"], params))
+            lab = p.get("label")
+            if lab is not None and not (isinstance(lab, str) and re.fullmatch(r"\w+", lab)):
+                raise InputError("must be a word (letters, digits, _)", file=file,
+                                 field=f"plugins[{i}].label", value=lab)
+            names.append(p["name"])
+            given.append(lab)
+            params.append({k: v for k, v in p.items() if k not in ("name", "label")})
+        plugins = tuple(PluginEntry(n, q, lab)
+                        for n, q, lab in zip(names, params, _labels(names, given, file)))
         waves = d.get("waves")
         if waves is not None and not isinstance(waves, dict):
             raise InputError("must be a table", file=file, field="waves", value=waves)

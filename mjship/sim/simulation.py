@@ -32,7 +32,7 @@ import numpy as np
 from mjship.errors import InputError
 from mjship.sim import registry
 from mjship.sim.builder import HULL, build_model
-from mjship.sim.plugin import ShipState
+from mjship.sim.plugin import SetupContext, ShipState
 from mjship.sim.recorder import Recorder
 
 
@@ -40,35 +40,36 @@ class Simulation:
     """One run of a :class:`mjship.sim.scenario.Scenario`."""
 
     def __init__(self, scenario, ship=None):
+        """Build the model and the plugins of ``scenario`` (a :class:`Scenario`, not changed;
+        ``self.scenario`` is its resolved copy). ``ship`` overrides the scenario's ship file."""
         from mjship.ship import Ship
 
-        self.scenario = scenario
         self.ship = ship if ship is not None else Ship.from_toml(scenario.ship_path)
         self.dt = scenario.dt
         self.sea = None
         if scenario.waves is not None:
             from mjship.waves import sea_from_config
             self.sea = sea_from_config(scenario.waves, file=scenario.file)
-        self._resolve_speed(scenario)
-        self.plugins, self.plugin_names = [], []
-        for i, (name, params) in enumerate(scenario.plugins):
-            cls = registry.find(name, file=scenario.file, field=f"plugins[{i}].name")
-            plugin = cls(self.ship, params, scenario)
-            label = name.rsplit(":", 1)[-1]
-            while label in self.plugin_names:
-                label += "_"
-            self.plugins.append(plugin)
-            self.plugin_names.append(label)
+        self.scenario = scenario = self._resolve_speed(scenario)
+        self.U = float(scenario.speed)
+        self.plugins = []
+        self.plugin_names = [e.label for e in scenario.plugins]
+        for i, entry in enumerate(scenario.plugins):
+            cls = registry.find(entry.name, file=scenario.file, field=f"plugins[{i}].name")
+            self.plugins.append(cls(self.ship, entry.params, scenario))
 
         ini = scenario.initial
-        self.model, self.spec = build_model(self.ship, self.dt, ini, self.plugins)
+        self.model, self.spec = build_model(self.ship, self.dt, ini, self.plugins,
+                                            self.plugin_names, scenario.file)
         self.data = mujoco.MjData(self.model)
         self.data.qvel[:6] = scenario.velocity
         self.hull_id = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, HULL)
         self.eq = np.array([0.0, 0.0, self.ship.z_equilibrium, 0.0, self.ship.trim, 0.0])
         self.t = 0.0
-        for p in self.plugins:
-            p.setup(self)
+        for p, label in zip(self.plugins, self.plugin_names):
+            p.setup(SetupContext(dt=self.dt, speed=self.U, sea=self.sea, model=self.model,
+                                 data=self.data, hull_id=self.hull_id, equilibrium=self.eq.copy(),
+                                 label=label, prefix=label + "/", scenario_file=scenario.file))
         self.states = [np.asarray(p.initial_state(), dtype=float) for p in self.plugins]
 
         A = np.zeros((6, 6))
@@ -105,21 +106,19 @@ class Simulation:
         self._prepare_solver()
 
     def _resolve_speed(self, scenario):
-        """One mean forward speed for the run: the scenario's ``speed`` moves the sea's frame;
-        a sea that names its own ``frame_speed`` must agree."""
+        """The scenario with one mean forward speed for the run: its ``speed`` moves the sea's
+        frame; a sea that names its own ``frame_speed`` must agree."""
         U = scenario.speed
         if self.sea is None:
-            scenario.speed = 0.0 if U is None else U
-            return
+            return scenario.replace(speed=0.0 if U is None else U)
         own = float(getattr(self.sea, "frame_speed", 0.0))
         if U is None:
-            scenario.speed = own
-        elif "frame_speed" in (scenario.waves or {}) and abs(own - U) > 1e-9 * max(1.0, abs(U)):
+            return scenario.replace(speed=own)
+        if "frame_speed" in (scenario.waves or {}) and abs(own - U) > 1e-9 * max(1.0, abs(U)):
             raise InputError(f"differs from the scenario's speed = {U} m/s", file=scenario.file,
                              field="waves.frame_speed", value=own)
-        else:
-            self.sea = self.sea.with_frame_speed(U)
-            scenario.waves = dict(scenario.waves, frame_speed=U)
+        self.sea = self.sea.with_frame_speed(U)
+        return scenario.replace(speed=U, waves=dict(scenario.waves, frame_speed=U))
 
     # -- state ----------------------------------------------------------------------------
     def state(self):
@@ -137,7 +136,7 @@ class Simulation:
         eta = np.array((p[0] - e[0], p[1] - e[1], p[2] - e[2], roll, pitch - e[4], yaw))
         return ShipState(t=self.t, pos=np.array(p), R=R, euler=np.array((roll, pitch, yaw)),
                          vel=nu[:3], omega=nu[3:], omega_earth=R @ nu[3:], eta=eta, nu=nu,
-                         acc=self._acc)
+                         acc=self._acc, U=self.U)
 
     # -- stepping -------------------------------------------------------------------------
     def _prepare_solver(self):
@@ -229,7 +228,9 @@ class Simulation:
         sc = self.scenario
         n_steps = int(round(sc.duration / self.dt))
         every = max(1, int(round(sc.record_dt / self.dt)))
-        rec = Recorder(n_steps // every + 2, self.plugin_names)
+        units = {f"{name}_{k}": u for name, p in zip(self.plugin_names, self.plugins)
+                 for k, u in p.output_units.items()}
+        rec = Recorder(n_steps // every + 2, self.plugin_names, units)
         self._forces[:] = 0.0
         bar = None
         if progress:

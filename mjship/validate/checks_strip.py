@@ -44,8 +44,7 @@ REF_DIR = asset_root() / "reference"   # copies of shared/reference (the seeds' 
 
 def _ship(name):
     from mjship.ship import Ship
-    here = Path(__file__).resolve().parents[2] / "assets" / "ships" / name
-    return Ship.from_toml(here)
+    return Ship.from_toml(asset_root() / "ships" / name)
 
 
 def _mass_matrix(ship):
