@@ -131,13 +131,22 @@ def _exp_e1_with_exp(z):
 
 
 def exp_e1(z):
-    """exp(z) E1(z) for complex z with Im z >= 0 (principal branch; limit from above on the negative
-    real axis), vectorised. On the quadrant Re z <= 0 <= Im z, |Re z|, Im z <= 24 (the
-    free-surface Green function's arguments): exp(z) E1(z) = h(z) - exp(z) ln z with h entire,
-    summed as a 9-term Taylor series about the nearest centre of a 0.25-spaced table
-    (:func:`_taylor_table`; ~1e-11 relative, checked against scipy.special.exp1 in the tests).
-    Elsewhere the power and asymptotic series of :func:`_exp_e1_series`. E1 is
-    infinite at z = 0: there the finite part -gamma is returned (callers keep z away from 0)."""
+    """exp(z) E1(z) for complex z with Im z >= 0, vectorised.
+
+    Principal branch (limit from above on the negative real axis). On the quadrant
+    Re z <= 0 <= Im z, |Re z|, Im z <= 24 (the Green function's arguments) exp(z) E1(z) =
+    h(z) - exp(z) ln z with h entire, summed as a 9-term Taylor series about the nearest centre of
+    a 0.25-spaced table (~1e-11 relative); elsewhere power and asymptotic series (Abramowitz &
+    Stegun 5.1.11, 5.1.51). At z = 0 the finite part -gamma is returned.
+
+    Parameters
+    ----------
+    z : complex array.
+
+    Returns
+    -------
+    complex array like z.
+    """
     return _exp_e1_with_exp(z)[0]
 
 
@@ -145,15 +154,22 @@ _BLOCK_EL = 16384    # elements per block: keeps the temporaries in cache
 
 
 def green_regular(x, Y, K):
-    """Regular part of G and its derivatives (d/dx, d/dY) at separations x, Y (Y <= 0), broadcast
-    with K (> 0).
+    """Regular part of the free-surface Green function and its derivatives.
 
-    Greg = G - ln r - ln r1 = -2 [F + ln(K r1)] + 2 ln K - 2 pi i exp(KY) cos(Kx). With
-    f = exp(KW) E1(KW) and E = exp(KW) = exp(KY) exp(iK|x|):  F + ln(K r1) = Re f - pi Im E +
-    ln|KW|, and since df/dW = K f - 1/W the 1/r1 parts of its derivatives cancel exactly:
-    d/dx = -sgn(x) K (Im f + pi Re E),  d/dY = K (Re f - pi Im E).
-    f = h(KW) - E ln(KW) with h from the Taylor table of :func:`exp_e1`, in real arithmetic and
-    in cache-sized blocks (ln z = ln|z| + i arg z)."""
+    Greg = G - ln r - ln r1 = -2 [F + ln(K r1)] + 2 ln K - 2 pi i exp(KY) cos(Kx); with
+    f = exp(KW) E1(KW), E = exp(KW): d/dx = -sgn(x) K (Im f + pi Re E), d/dY = K (Re f - pi Im E)
+    (the 1/r1 parts cancel exactly). Evaluated in real arithmetic, in cache-sized blocks.
+
+    Parameters
+    ----------
+    x : array, horizontal separation y - a [m].
+    Y : array, z + b <= 0 [m].
+    K : array, wavenumber omega^2 / g > 0 [1/m]; the three broadcast.
+
+    Returns
+    -------
+    g, gx, gY : complex arrays, Greg and its d/dx, d/dY.
+    """
     x, Y, K = np.broadcast_arrays(np.asarray(x, float), np.asarray(Y, float), np.asarray(K, float))
     shape = x.shape
     xf, Yf, Kf = x.ravel(), Y.ravel(), K.ravel()
@@ -320,9 +336,17 @@ class Panels:
         self.gauss_w = 0.5 * np.abs(d)[:, None] * _GL_W[None, :]           # (N, 4)
 
     def influence(self, K):
-        """Potential S (all field points x all sources) and the boundary-condition matrix D (normal
-        derivative at body points, d/dz from inside at lid points) of the free-surface Green
-        function at K = omega^2/g; K = inf gives G_inf (body rows only)."""
+        """Influence matrices of the free-surface Green function at one wavenumber.
+
+        Parameters
+        ----------
+        K : float, omega^2 / g [1/m]; inf gives G_inf (body rows only).
+
+        Returns
+        -------
+        S : (M, N) complex array, potential at all field points from all sources.
+        D : (M, N) complex array, normal derivative at body points, d/dz from inside at lid points.
+        """
         if np.isinf(K):
             return self.S_minus.astype(complex), self.D_minus.astype(complex)[: self.nb]
         S, D = self.influence_many(np.array([K], float))
@@ -353,10 +377,19 @@ class Panels:
         return m if ok else None
 
     def influence_many(self, K):
-        """S, D of :meth:`influence` for finite K (n,) at once, stacked (n, M, N): the Rankine
-        part is frequency independent (cached), the regular part is evaluated for all K as one
-        array, in blocks of frequencies that bound the memory, and for one row of each mirror
-        pair of a symmetric section (:meth:`_mirror_map`)."""
+        """:meth:`influence` for several finite wavenumbers at once.
+
+        The Rankine part is frequency independent (cached); the regular part is evaluated for all K
+        as one array, in memory-bounded blocks, for one row of each mirror pair of a symmetric section.
+
+        Parameters
+        ----------
+        K : (n,) array [1/m].
+
+        Returns
+        -------
+        S, D : (n, M, N) complex arrays.
+        """
         K = np.asarray(K, float).reshape(-1)
         if not hasattr(self, "_mirror"):
             self._mirror = self._mirror_map()
@@ -396,8 +429,17 @@ class Panels:
         return S, D
 
     def far_field(self, sigma, K):
-        """Outgoing far-field coefficients C+ (y -> +inf) and C- (y -> -inf) of phi ~ C exp(Kz)
-        exp(iK|y|) for source strengths sigma (..., N): from G ~ -2 pi i exp(KY) exp(iK|x|)."""
+        """Outgoing far-field coefficients of phi ~ C exp(Kz) exp(iK|y|).
+
+        Parameters
+        ----------
+        sigma : (..., N) complex array, source strengths.
+        K : float, omega^2 / g [1/m].
+
+        Returns
+        -------
+        C_plus, C_minus : complex arrays (...), for y -> +inf and y -> -inf.
+        """
         s = self.gauss_pts
         base = np.exp(K * s.imag) * self.gauss_w
         n = sigma.shape[-1]
@@ -407,9 +449,19 @@ class Panels:
 
 
 def solve(panels: Panels, K, rhs_body):
-    """Solve for source strengths with Neumann data rhs_body (nb, m) on the body and the wall
-    condition on the lid. Returns (sigma (N, m), phi on body panels (nb, m), factor) where factor = (S, D) lets
-    :func:`resolve` take more right-hand sides."""
+    """Source strengths for Neumann data on the body and the wall condition on the lid.
+
+    Parameters
+    ----------
+    panels : Panels
+    K : float, omega^2 / g [1/m] (inf: infinite frequency).
+    rhs_body : (nb, m) array, normal velocities on the body panels.
+
+    Returns
+    -------
+    sigma : (N, m) complex array; phi : (nb, m) complex array on the body panels;
+    factor : (S, D), for :func:`resolve`.
+    """
     S, D = panels.influence(K)
     nb = panels.nb
     if np.isinf(K):
@@ -420,8 +472,18 @@ def solve(panels: Panels, K, rhs_body):
 
 
 def solve_many(panels: Panels, K, rhs_body):
-    """:func:`solve` for finite K (n,) at once: one batched dense solve of the stacked (n, N, N)
-    systems. Returns sigma (n, N, m), phi (n, nb, m) and the stacked factor (S, D)."""
+    """:func:`solve` for several finite wavenumbers: one batched solve of the stacked systems.
+
+    Parameters
+    ----------
+    panels : Panels
+    K : (n,) array [1/m].
+    rhs_body : (nb, m) array.
+
+    Returns
+    -------
+    sigma : (n, N, m); phi : (n, nb, m); factor : stacked (S, D).
+    """
     S, D = panels.influence_many(K)
     return _solve_lu(panels, S, D, rhs_body)
 
@@ -435,7 +497,17 @@ def _solve_lu(panels, S, D, rhs_body):
 
 
 def resolve(panels, factor, rhs_body):
-    """More right-hand sides with a factorisation returned by :func:`solve` (or one frequency's
-    slice of :func:`solve_many`'s, or all of it with rhs_body (n, nb, m))."""
+    """More right-hand sides with a factorisation from :func:`solve` or :func:`solve_many`.
+
+    Parameters
+    ----------
+    panels : Panels
+    factor : (S, D), one frequency's or the stacked one.
+    rhs_body : (nb, m) or (n, nb, m) array.
+
+    Returns
+    -------
+    sigma, phi, factor : as :func:`solve` / :func:`solve_many`.
+    """
     S, D = factor
     return _solve_lu(panels, S, D, rhs_body)

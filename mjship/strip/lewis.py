@@ -33,12 +33,21 @@ def sigma_limits(h0):
 
 
 def lewis_coefficients(beam, draft, area_coefficient):
-    """Lewis coefficients of sections of waterline beam B, draft T and area coefficient
-    sigma = A/(B T); arrays broadcast.
+    """Lewis coefficients of sections of waterline beam B, draft T and area coefficient sigma.
 
-    Returns (a1, a3, M_s, clamped): M_s the scale factor [m]; clamped is True where H0 or sigma
-    had to be moved into DYNING's valid range (then a1, a3 describe the clamped form, which keeps
-    B, and keeps T unless H0 was clamped)."""
+    Parameters
+    ----------
+    beam, draft : float or array [m].
+    area_coefficient : float or array, sigma = A / (B T); arrays broadcast.
+
+    Returns
+    -------
+    a1, a3 : float or array, Lewis coefficients.
+    M_s : float or array, scale factor [m].
+    clamped : bool or array, True where H0 or sigma had to be moved into DYNING's valid range
+        (then a1, a3 describe the clamped form, which keeps B, and keeps T unless H0 was
+        clamped).
+    """
     beam = np.asarray(beam, dtype=float)
     draft = np.asarray(draft, dtype=float)
     sigma = np.asarray(area_coefficient, dtype=float)
@@ -63,11 +72,22 @@ def lewis_coefficients(beam, draft, area_coefficient):
 
 
 def lewis_contour(beam, draft, area_coefficient, n=65, closed=False):
-    """Wetted contour of the Lewis form of a section: (y, z) arrays of n points from the starboard
-    waterline (y = -B/2, z = 0) through the keel to the port waterline, theta = -pi/2 .. pi/2.
-    With closed=True the starboard point is appended again, giving a closed polygon whose last
-    edge is the waterline lid (the form used for `solve_section` contours).
-    Uses the clamped coefficients of :func:`lewis_coefficients` (check its flag)."""
+    """Wetted contour of the Lewis form of one section.
+
+    Points run from the starboard waterline (y = -B/2, z = 0) through the keel to the port
+    waterline, theta = -pi/2 .. pi/2, with the clamped coefficients of :func:`lewis_coefficients`.
+
+    Parameters
+    ----------
+    beam, draft : float [m]; area_coefficient : float.
+    n : int, number of points (>= 3).
+    closed : bool, append the starboard point again (the waterline lid closes the polygon, the
+        form used for ``solve_section`` contours).
+
+    Returns
+    -------
+    y, z : (n,) arrays [m] (n + 1 with ``closed``).
+    """
     a1, a3, ms, _ = lewis_coefficients(beam, draft, area_coefficient)
     if np.ndim(a1):
         raise InputError("lewis_contour takes one section (scalars)", field="beam", value=np.shape(a1))
@@ -81,7 +101,17 @@ def lewis_contour(beam, draft, area_coefficient, n=65, closed=False):
 
 
 def lewis_map(a1, a3, ms, theta):
-    """Points of the Lewis contour at parameter theta (0 = keel, +pi/2 = port waterline)."""
+    """Points of the Lewis contour at parameter theta (0 = keel, +pi/2 = port waterline).
+
+    Parameters
+    ----------
+    a1, a3 : float, Lewis coefficients; ms : float, scale factor [m].
+    theta : float or array [rad].
+
+    Returns
+    -------
+    y, z : arrays like theta [m].
+    """
     theta = np.asarray(theta, dtype=float)
     y = ms * ((1 + a1) * np.sin(theta) - a3 * np.sin(3 * theta))
     z = -ms * ((1 - a1) * np.cos(theta) + a3 * np.cos(3 * theta))

@@ -29,7 +29,11 @@ _EPS = 1e-9
 
 @dataclass
 class SectionHydro:
-    """Sectional coefficients per unit length; see the module docstring for conventions."""
+    """Sectional coefficients per unit length, as returned by :func:`solve_section`.
+
+    DOFs [sway +y, heave +z, roll about +x] about the waterline centre O; time factor
+    exp(-i omega t); normals out of the body. See docs/theory/strip_theory.md.
+    """
     omega: np.ndarray            # (n,) rad/s
     added_mass: np.ndarray       # (n, 3, 3) [sway, heave, roll]
     damping: np.ndarray          # (n, 3, 3)
@@ -55,9 +59,21 @@ class SectionHydro:
         return np.stack([ny, nz, y * nz - z * ny])
 
     def incident(self, beta, k=None, omega0=None):
-        """Incident-wave potential per unit amplitude on the panels and its normal derivative,
-        (n, nb, p): phi0 = -i g/omega0 exp(k z) exp(i k y sin(beta)) (Capytaine: beta = pi/2 waves
-        travel towards +y). k defaults to omega0^2/g, omega0 to the section's omega (zero speed)."""
+        """Incident-wave potential per unit amplitude on the panels and its normal derivative.
+
+        phi0 = -i g/omega0 exp(k z) exp(i k y sin(beta)) (Capytaine: beta = pi/2 waves travel
+        towards +y).
+
+        Parameters
+        ----------
+        beta : float or (nb,) array, wave directions [rad].
+        k : (n,) array or None, wavenumbers [1/m] (default omega0^2 / g).
+        omega0 : (n,) array or None, wave frequencies [rad/s] (default the section's omega).
+
+        Returns
+        -------
+        phi0, dphi0 : (n, nb, p) complex arrays.
+        """
         beta = np.atleast_1d(np.asarray(beta, float))
         om0 = self.omega if omega0 is None else np.broadcast_to(np.asarray(omega0, float), self.omega.shape)
         k = om0 ** 2 / self.g if k is None else np.broadcast_to(np.asarray(k, float), self.omega.shape)
@@ -70,15 +86,23 @@ class SectionHydro:
         return phi0, dphi0
 
     def exciting_2d(self, beta, k=None, omega0=None, method="haskind"):
-        """Froude-Krylov and diffraction force per unit wave amplitude, each (n, n_beta, 3) complex,
-        [sway, heave, roll], for headings beta [rad] (see :meth:`incident`).
+        """Froude-Krylov and diffraction force per unit wave amplitude, [sway, heave, roll].
 
-        FK_j = -i omega0 rho int phi0 n_j ds (= -rho g int exp(kz) exp(i k_y y) n_j ds).
-        method "haskind": D_j = i omega rho int phi_j d(phi0)/dn ds, from the radiation potentials
-          by Green's theorem (Haskind; Salvesen-Tuck-Faltinsen 1970 eq. 32 for oblique waves, where
-          the transverse gradient is kept and the longitudinal one is strip theory's to add).
-        method "direct": solve the diffraction problem d(phi_D)/dn = -d(phi0)/dn on the section and
-          D_j = -i omega rho int phi_D n_j ds (close-fit only). Exact 2-D for beam seas."""
+        FK_j = -i omega0 rho int phi0 n_j ds. "haskind": D_j = i omega rho int phi_j d(phi0)/dn ds
+        (Haskind; Salvesen, Tuck & Faltinsen 1970 eq. 32 for oblique waves). "direct": the diffraction
+        problem d(phi_D)/dn = -d(phi0)/dn solved on the section (close-fit only; exact 2-D in beam
+        seas).
+
+        Parameters
+        ----------
+        beta : float or (nb,) array, wave directions [rad].
+        k, omega0 : as :meth:`incident`.
+        method : {"haskind", "direct"}
+
+        Returns
+        -------
+        fk, dif : (n, nb, 3) complex arrays [N/m, N m/m per m amplitude].
+        """
         phi0, dphi0 = self.incident(beta, k, omega0)
         om0 = self.omega if omega0 is None else np.broadcast_to(np.asarray(omega0, float), self.omega.shape)
         w = self.modes * self.lengths                                          # (3, p)
@@ -97,8 +121,14 @@ class SectionHydro:
         return fk, dif
 
     def damping_farfield(self):
-        """Damping from the radiated wave energy flux (close-fit only), (n, 3, 3):
-        B_jk = rho omega / 2 Re(C+_j conj(C+_k) + C-_j conj(C-_k)), phi ~ C exp(Kz) exp(iK|y|)."""
+        """Damping from the radiated wave energy flux (close-fit only).
+
+        B_jk = rho omega / 2 Re(C+_j conj(C+_k) + C-_j conj(C-_k)), phi ~ C exp(Kz) exp(iK|y|).
+
+        Returns
+        -------
+        (n, 3, 3) array.
+        """
         if self._factors is None:
             raise InputError("far field needs the close-fit method", field="method", value=self.method)
         out = np.zeros((len(self.omega), 3, 3))
@@ -141,7 +171,16 @@ def _segments_cross(p1, p2, q1, q2):
 
 
 def check_simple(polys):
-    """InputError if any contour crosses itself or another contour."""
+    """Refuse contours that cross themselves or each other.
+
+    Parameters
+    ----------
+    polys : list of (n, 2) arrays, closed (y, z) polygons [m].
+
+    Raises
+    ------
+    InputError
+    """
     segs, owner, index = [], [], []
     for i, a in enumerate(polys):
         z = a[:, 0] + 1j * a[:, 1]
@@ -163,8 +202,18 @@ def check_simple(polys):
 
 
 def wetted_chains(poly):
-    """Split a closed polygon at the waterline: list of (points (m, 2) complex chain in contour
-    order, closed?) for its parts below z = 0. A closed chain is a fully submerged contour."""
+    """Split a closed polygon at the waterline into its parts below z = 0.
+
+    Parameters
+    ----------
+    poly : (n, 2) array, closed (y, z) polygon [m].
+
+    Returns
+    -------
+    list of (chain, closed)
+        chain: (m,) complex points y + i z in contour order; closed: True for a fully submerged
+        contour.
+    """
     z = poly[:, 0] + 1j * poly[:, 1]
     below = z.imag < -_EPS
     if np.all(below):
@@ -242,8 +291,19 @@ def _orientation(poly):
 
 
 def build_panels(contours, n_panels=64, lid=True):
-    """Panels of the wetted parts of the contours (see module docstring) for close-fit; returns
-    (closefit.Panels, info) with info listing the surface-piercing parts' waterline ends."""
+    """Close-fit panels of the wetted parts of the contours.
+
+    Parameters
+    ----------
+    contours : list of (n, 2) arrays, closed (y, z) polygons [m].
+    n_panels : int, panels over all wetted contours (proportional to their lengths).
+    lid : bool, add interior waterline lids against irregular frequencies.
+
+    Returns
+    -------
+    panels : closefit.Panels
+    info : dict, "waterlines": the surface-piercing parts' waterline ends.
+    """
     if isinstance(contours, np.ndarray) and contours.ndim == 2:
         contours = [contours]
     if len(contours) == 0:
@@ -287,11 +347,22 @@ def build_panels(contours, n_panels=64, lid=True):
 
 
 def trapped_wave_omegas(waterlines, g=9.81, n_max=4):
-    """Lee (1976, DTNSRDC 76-0046, eq. 21; Lee, Jones & Bedel 1971): waves trapped between two
-    surface-piercing hulls at omega^2 b / g = n pi / (2 (1 - a/b)), n = 1, 2, ..., with b half the
-    distance between the hull centrelines and a the half-beam of one hull at the waterline; i.e.
-    K = n pi / (2 (b - a)) for an inner gap 2 (b - a). Given for the two outermost pieces of a
-    pair of equal-ish demi-hulls; empty for other sections."""
+    """Frequencies of waves trapped between two surface-piercing hulls.
+
+    Lee (1976, DTNSRDC 76-0046, eq. 21; Lee, Jones & Bedel 1971): omega^2 b / g =
+    n pi / (2 (1 - a/b)), b half the distance between the hull centrelines, a the half-beam of one
+    hull at the waterline.
+
+    Parameters
+    ----------
+    waterlines : list of (y1, y2), waterline intervals of the surface-piercing parts [m].
+    g : float [m/s^2].
+    n_max : int, highest mode n.
+
+    Returns
+    -------
+    (n_max,) array [rad/s]; empty unless there are exactly two parts.
+    """
     if len(waterlines) != 2:
         return np.zeros(0)
     (a1, b1), (a2, b2) = sorted(waterlines)
@@ -315,16 +386,26 @@ def _check_omega(omega):
 
 def solve_section(contours, omega, method="closefit", n_panels=64, rho=1025.0, g=9.81,
                   trapped_band=0.05):
-    """Added mass, damping, A_inf and radiation potentials of a 2-D section (see SectionHydro).
+    """Added mass, damping, A_inf and radiation potentials of a 2-D section.
 
-    method "closefit": Frank's close-fit source method (mjship.strip.closefit) on any set of
-      contours, n_panels panels over the wetted contours (proportional to their lengths), lids
-      against irregular frequencies; frequencies within trapped_band (relative) of Lee's
-      trapped-wave frequencies of a twin-hull section are flagged in ``near_trapped``.
-    method "lewis": the Lewis form with the contour's waterline beam B, draft T and area
-      coefficient (clamped as DYNING, flag in ``lewis``), by Ursell-Tasai multipoles
-      (mjship.strip.multipole); one surface-piercing contour; panels are n_panels points of the
-      Lewis contour."""
+    Parameters
+    ----------
+    contours : list of closed (y, z) polygons [m] (arrays (m, 2) or pairs y, z), z up from the
+        calm waterline; clipped there.
+    omega : float or (n,) array, frequencies [rad/s].
+    method : {"closefit", "lewis"}
+        "closefit": Frank's close-fit source method on any set of contours, with lids.
+        "lewis": the Lewis form of the contour's beam, draft and area coefficient (clamped as
+        DYNING; flag in ``lewis``), by Ursell-Tasai multipoles; one surface-piercing contour.
+    n_panels : int, panels (close-fit) or contour points (Lewis).
+    rho : float [kg/m^3]; g : float [m/s^2].
+    trapped_band : float, relative band around the trapped-wave frequencies of a twin-hull
+        section flagged in ``near_trapped``.
+
+    Returns
+    -------
+    SectionHydro
+    """
     om = _check_omega(omega)
     if rho <= 0 or g <= 0:
         raise InputError("must be positive", field="rho/g", value=(rho, g))
@@ -362,8 +443,17 @@ def _solve_closefit(contours, om, n_panels, rho, g, band):
 
 
 def section_properties(contours):
-    """Waterline beam B, draft T (deepest point) and area coefficient A/(B T) of one
-    surface-piercing contour, plus the waterline centre y."""
+    """Waterline beam, draft and area coefficient of one surface-piercing contour.
+
+    Parameters
+    ----------
+    contours : list with one closed (y, z) polygon [m].
+
+    Returns
+    -------
+    B, T, sigma, y_c : floats; beam [m], draft to the deepest point [m], A / (B T), waterline
+    centre [m].
+    """
     if isinstance(contours, np.ndarray) and contours.ndim == 2:
         contours = [contours]
     polys = [_as_polygon(c, i) for i, c in enumerate(contours)]
@@ -401,27 +491,63 @@ def _solve_lewis(contours, om, n_panels, rho, g):
 # ---------------------------------------------------------------- shapes
 
 def circle_contour(radius, n=64, centre=(0.0, 0.0)):
-    """Closed circle, anticlockwise, n vertices, starting on the waterline side at angle 0."""
+    """Closed circle, anticlockwise, n vertices, starting at angle 0.
+
+    Parameters
+    ----------
+    radius : float [m]; n : int; centre : (y, z) [m].
+
+    Returns
+    -------
+    (n, 2) array.
+    """
     t = 2 * np.pi * np.arange(n) / n
     return np.c_[centre[0] + radius * np.cos(t), centre[1] + radius * np.sin(t)]
 
 
 def semicircle_contour(radius, n=64, centre_y=0.0):
-    """Half circle below z = 0 (n panels on the arc) closed by the waterline."""
+    """Half circle below z = 0 (n panels on the arc) closed by the waterline.
+
+    Parameters
+    ----------
+    radius : float [m]; n : int; centre_y : float [m].
+
+    Returns
+    -------
+    (n + 1, 2) array.
+    """
     t = np.linspace(np.pi, 2 * np.pi, n + 1)
     return np.c_[centre_y + radius * np.cos(t), radius * np.sin(t)]
 
 
 def rectangle_contour(beam, draft, centre_y=0.0):
-    """Rectangle of waterline beam and draft (corner points only; panels are spread by length)."""
+    """Rectangle of waterline beam and draft (corner points only).
+
+    Parameters
+    ----------
+    beam, draft : float [m]; centre_y : float [m].
+
+    Returns
+    -------
+    (4, 2) array.
+    """
     b = 0.5 * beam
     return np.array([[centre_y - b, 0.0], [centre_y - b, -draft], [centre_y + b, -draft],
                      [centre_y + b, 0.0]])
 
 
 def mirror_half(y, z):
-    """Full closed contour of a section symmetric about y = 0 from one half, port (y >= 0) or
-    starboard (y <= 0), given keel to waterline or waterline to keel."""
+    """Full closed contour of a section symmetric about y = 0 from one half.
+
+    Parameters
+    ----------
+    y, z : (n,) arrays, one half, port (y >= 0) or starboard (y <= 0), keel to waterline or
+        waterline to keel [m].
+
+    Returns
+    -------
+    (m, 2) array.
+    """
     y = np.asarray(y, float); z = np.asarray(z, float)
     if y.shape != z.shape or y.ndim != 1 or len(y) < 2:
         raise InputError("y and z must be 1-D arrays of the same length >= 2", field="y", value=y.shape)
