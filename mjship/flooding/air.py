@@ -1,24 +1,12 @@
 """Air in compartments and air flow through openings (Vredeveldt & Journee 1993, sec. 4.2-4.3 and
 appendix B).
 
-State of the air in a compartment (the ship file chooses per compartment):
-  * ``isothermal``: P V = M R T (Boyle-Gay-Lussac, the seed's eq. in sec. 4.2 and app. B fig. 1),
-  * ``isentropic``: P = P0 (rho / rho0)^gamma with rho = M / V and rho0 = P0 / (R T), the
-    adiabatic reversible compression of the trapped air (app. B, "isentropic change of state"),
-  * ``atmospheric``: the compartment is open to the atmosphere (no air modelled, P = P_atm).
-
-Air mass flow through an opening of effective area F A from the upstream reservoir (p_u, rho_u)
-to the downstream pressure p_d: the seed's app. B energy balance for an isentropic nozzle
-(Saint-Venant & Wantzel), rebuilt here because the OCR loses the formula:
-
-    m_dot = F A sqrt( 2 gamma/(gamma-1) p_u rho_u (r^(2/gamma) - r^((gamma+1)/gamma)) ),
-    r = max(p_d / p_u, r_crit),  r_crit = (2/(gamma+1))^(gamma/(gamma-1))  (choked below r_crit)
-
-which for small pressure differences tends to the incompressible m_dot = F A sqrt(2 rho_u dp)
-(app. B eq. (100) and the DYNING form m_dot = A sqrt(2 rho dp / K)). It is written as
-m_dot = F A sqrt(2 rho_u) Y(r) dp / (dp^2 + dp_r^2)^(1/4) with the expansion factor
-Y = m_dot / m_dot_incompressible; dp_r (a small regularising pressure) makes the flow linear
-below dp_r so the explicit integration does not chatter about dp = 0.
+Air states: ``isothermal`` (P V = M R T), ``isentropic`` (P = P0 (rho / rho0)^gamma) and
+``atmospheric`` (open to the atmosphere, P = P_atm). Mass flow through an opening of effective
+area F A: the isentropic nozzle (Saint-Venant & Wantzel), choked below the critical pressure
+ratio, written as m_dot = F A sqrt(2 rho_u) Y(r) dp / (dp^2 + dp_r^2)^(1/4) with the expansion
+factor Y and a small regularising pressure dp_r. Pressures in Pa, masses in kg, volumes in m^3.
+Equations: docs/theory/flooding.md ("Air").
 """
 from __future__ import annotations
 
@@ -34,6 +22,7 @@ LAWS = ("isothermal", "isentropic", "atmospheric")
 
 
 def density_atm(p=P_ATM, T=T_AIR):
+    """Air density [kg/m^3] at pressure p [Pa] and temperature T [K] (ideal gas)."""
     return p / (R_AIR * T)
 
 

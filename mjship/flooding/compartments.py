@@ -4,28 +4,10 @@ trim and water volume, with the free surface horizontal in the earth frame.
 Frames (mjship.conventions): compartments are closed triangle meshes in the hull frame. A pose
 enters only through ``n``, the hull-frame components of the earth's up vector (row 2 of the
 body-to-earth rotation R), and the plane offset ``d``: the water occupies {p : n . p <= d}, so the
-earth height of the free surface is ``z_G + d - n . cog``.
-
-Method (exact for planar faces, no cap polygon needed): with w = n . p - d the signed height above
-the free surface, the divergence theorem over the wetted region W gives, because w = 0 on the
-free-surface cap,
-
-    V            = sum_faces  int_T  w (n . n_f) dA              (field w n,       div = 1)
-    int_W w dV   = sum_faces  int_T  w^2/2 (n . n_f) dA          (field w^2 n / 2, div = w)
-    int_W p dV   = sum_faces  int_T  p w (n . n_f) dA  -  n int_W w dV   (field p w n)
-    A_fs         = -sum_faces (n . n_f) dA                       (closed surface: int n dS = 0)
-
-over the faces clipped to w <= 0 triangle by triangle (exact waterline points). A_fs = dV/dd, the
-exact derivative Newton's method needs to find the level for a given volume. Linear and quadratic
-integrands over a triangle are exact with int_T f g dA = A/12 (sum f_i g_i + sum f_i sum g_i).
-
-Permeability mu in (0, 1]: a water volume V_w fills the geometric volume V_w / mu (uniform
-permeability), the centre of the water is the centroid of that geometric region, and the air
-space is mu V_geom - V_w (Vredeveldt & Journee 1993, sec. 4.1: volumes and centres of each
-damaged compartment as functions of heel, trim and volume).
-
-A compartment is given as a closed mesh or as a union of non-overlapping boxes (each box becomes
-12 triangles; shared faces of touching boxes cancel in the surface integrals).
+earth height of the free surface is ``z_G + d - n . cog``. Volumes and moments come from surface
+integrals over the clipped faces (divergence theorem, exact for planar faces); permeability mu
+scales the geometric volume (Vredeveldt & Journee 1993 sec. 4.1). Method:
+docs/theory/flooding.md ("Compartment geometry").
 """
 from __future__ import annotations
 
@@ -79,6 +61,7 @@ class Compartment:
 
     @property
     def bounds(self):
+        """(lower, upper) corners [m] of the compartment's bounding box, hull frame."""
         v = self.triangles.reshape(-1, 3)
         return v.min(axis=0), v.max(axis=0)
 
@@ -186,6 +169,7 @@ class CompartmentSet:
         self.all_boxes = bool(self.n) and bool(self.is_box.all())
 
     def index(self, name):
+        """Index of the compartment called ``name``."""
         return self.names.index(name)
 
     # -- exact integrals below a plane --------------------------------------------------
@@ -369,17 +353,31 @@ def winding_number(points, triangles):
 
 
 def box_overlap_volume(lo1, hi1, lo2, hi2):
+    """Volume [m^3] of the intersection of two axis-aligned boxes given by their corners [m]."""
     ext = np.clip(np.minimum(hi1, hi2) - np.maximum(lo1, lo2), 0.0, None)
     return float(np.prod(ext))
 
 
 def check_compartments(comps, hull_triangles, file=None):
-    """Inside the hull, not overlapping each other (InputError naming the compartment)."""
-    size = None
+    """Check that compartments lie inside the hull and do not overlap each other.
+
+    Parameters
+    ----------
+    comps : sequence of Compartment
+        The compartments (hull frame).
+    hull_triangles : numpy.ndarray
+        (m, 3, 3) closed hull surface (hull frame) [m].
+    file : str, optional
+        File named in the error.
+
+    Raises
+    ------
+    InputError
+        Naming the compartment that reaches outside the hull or the pair that overlaps.
+    """
     for i, c in enumerate(comps):
         v = c.triangles.reshape(-1, 3)
         lo, hi = c.bounds
-        size = float(np.linalg.norm(hi - lo))
         centre = 0.5 * (lo + hi)
         shrunk = centre + (v - centre) * (1.0 - 1e-6)
         wn = winding_number(np.unique(shrunk, axis=0), hull_triangles)

@@ -52,15 +52,18 @@ _ATM_NAMES = {"atmosphere", "atm"}
 
 @dataclass
 class FloodingDefinition:
+    """Compartments and openings parsed from a ship file (hull frame), with the ship they belong to."""
     compartments: list
     openings: list
     ship: object = None
 
     @property
     def compartment_set(self):
+        """The :class:`CompartmentSet` of the compartments."""
         return CompartmentSet(self.compartments)
 
     def model(self):
+        """The :class:`mjship.flooding.model.FloodingModel` (the ship's rho, g and G)."""
         from mjship.flooding.model import FloodingModel
         s = self.ship
         return FloodingModel(self.compartments, self.openings, rho=s.rho, g=s.g, cog=s.cog)
@@ -198,6 +201,7 @@ def _side(raw, key, names, file, pre, allow_atm):
 
 
 def _opening(raw, i, comps, hull_tri, file, size):
+    """One ``[[openings]]`` entry -> a validated :class:`Opening`."""
     pre = f"openings[{i}]"
     _keys(raw, _O_KEYS, file, pre)
     names = [c.name for c in comps]
@@ -210,6 +214,23 @@ def _opening(raw, i, comps, hull_tri, file, size):
     shape = raw.get("shape", "circle")
     if shape not in ("circle", "rectangle"):
         raise _err("must be 'circle' or 'rectangle'", file, f"{pre}.shape", shape)
+    width, height, area_override = _opening_size(raw, shape, file, pre)
+    k = _num(raw, "k", file, pre, 0.0, nonnegative=True)
+    strips = raw.get("strips", 1 if kind == "vent" else 10)
+    if isinstance(strips, bool) or not isinstance(strips, int) or strips < 1:
+        raise _err("must be a positive integer", file, f"{pre}.strips", strips)
+    t0 = _num(raw, "open_time", file, pre, 0.0, nonnegative=True)
+    side1, side2, p1, p2 = _opening_ends(raw, kind, names, file, pre)
+    _check_opening_position(raw, kind, comps, hull_tri, side1, side2, p1, p2, 1e-3 * size,
+                            file, pre)
+    nrm = _opening_normal(raw, kind, hull_tri, p1, p2, file, pre)
+    return Opening(name=name, kind=kind, side1=side1, side2=side2, pos1=p1, pos2=p2, shape=shape,
+                   width=width, height=height, k=k, strips=strips, open_time=t0, normal=nrm,
+                   area_override=area_override)
+
+
+def _opening_size(raw, shape, file, pre):
+    """(width, height, area override or None) [m, m^2] of a circle or rectangle."""
     area_override = None
     wrong = ("width", "height") if shape == "circle" else ("diameter",)
     for key in wrong:
@@ -228,30 +249,34 @@ def _opening(raw, i, comps, hull_tri, file, size):
         height = _num(raw, "height", file, pre, positive=True)
         if "area" in raw:
             area_override = _num(raw, "area", file, pre, positive=True)
-    k = _num(raw, "k", file, pre, 0.0, nonnegative=True)
-    strips = raw.get("strips", 1 if kind == "vent" else 10)
-    if isinstance(strips, bool) or not isinstance(strips, int) or strips < 1:
-        raise _err("must be a positive integer", file, f"{pre}.strips", strips)
-    t0 = _num(raw, "open_time", file, pre, 0.0, nonnegative=True)
+    return width, height, area_override
 
+
+def _opening_ends(raw, kind, names, file, pre):
+    """(side1, side2, pos1, pos2): the spaces joined (compartment index, SEA or ATM) and the
+    end positions (hull frame) [m]."""
     if kind == "damage":
         side1, side2 = SEA, _side(raw, "to", names, file, pre, False)
         p1 = p2 = _vec(raw, "position", file, pre)
+        return side1, side2, p1, p2
+    side1 = _side(raw, "from", names, file, pre, False)
+    side2 = _side(raw, "to", names, file, pre, kind == "vent")
+    if side1 == side2:
+        raise _err(f"a {kind} must connect two different spaces, not a compartment to "
+                   "itself", file, f"{pre}.to", raw.get("to"))
+    if side2 == ATM:
+        p1 = p2 = _vec(raw, "position", file, pre)
+    elif "position" in raw and "position_from" not in raw:
+        p1 = p2 = _vec(raw, "position", file, pre)
     else:
-        side1 = _side(raw, "from", names, file, pre, False)
-        side2 = _side(raw, "to", names, file, pre, kind == "vent")
-        if side1 == side2:
-            raise _err(f"a {kind} must connect two different spaces, not a compartment to "
-                       "itself", file, f"{pre}.to", raw.get("to"))
-        if side2 == ATM:
-            p1 = p2 = _vec(raw, "position", file, pre)
-        elif "position" in raw and "position_from" not in raw:
-            p1 = p2 = _vec(raw, "position", file, pre)
-        else:
-            p1 = _vec(raw, "position_from", file, pre)
-            p2 = _vec(raw, "position_to", file, pre)
-    tol = 1e-3 * size
-    # inside the hull (or on its surface)
+        p1 = _vec(raw, "position_from", file, pre)
+        p2 = _vec(raw, "position_to", file, pre)
+    return side1, side2, p1, p2
+
+
+def _check_opening_position(raw, kind, comps, hull_tri, side1, side2, p1, p2, tol, file, pre):
+    """The ends lie inside (or on) the hull and in or on their compartments; a damage opening
+    lies on the hull surface (all within ``tol`` [m])."""
     for key, p in (("position", p1), ("position_to", p2)):
         d_hull = point_triangle_distance(p, hull_tri).min()
         if d_hull > tol and winding_number(p[None], hull_tri)[0] < 0.5:
@@ -269,22 +294,24 @@ def _opening(raw, i, comps, hull_tri, file, size):
         if point_triangle_distance(p, ctri).min() > tol and winding_number(p[None], ctri)[0] < 0.5:
             raise _err(f"the opening's end is not in or on compartment '{comps[s].name}'", file,
                        f"{pre}.{key if key in raw else 'position'}", p.tolist())
+
+
+def _opening_normal(raw, kind, hull_tri, p1, p2, file, pre):
+    """Unit normal of the opening: given, else into the hull at the nearest hull triangle
+    (damage), else from end 1 to end 2 (zero when the ends coincide)."""
     if "normal" in raw:
         nrm = _vec(raw, "normal", file, pre)
         if np.linalg.norm(nrm) == 0:
             raise _err("must not be zero", file, f"{pre}.normal", raw["normal"])
-        nrm = nrm / np.linalg.norm(nrm)
-    elif kind == "damage":
+        return nrm / np.linalg.norm(nrm)
+    if kind == "damage":
         j = int(np.argmin(point_triangle_distance(p1, hull_tri)))
         t = hull_tri[j]
         nrm = -np.cross(t[1] - t[0], t[2] - t[0])
         nrm /= np.linalg.norm(nrm)
-    else:
-        dv = p2 - p1
-        nrm = dv / np.linalg.norm(dv) if np.linalg.norm(dv) > 0 else np.zeros(3)
-    return Opening(name=name, kind=kind, side1=side1, side2=side2, pos1=p1, pos2=p2, shape=shape,
-                   width=width, height=height, k=k, strips=strips, open_time=t0, normal=nrm,
-                   area_override=area_override)
+        return nrm
+    dv = p2 - p1
+    return dv / np.linalg.norm(dv) if np.linalg.norm(dv) > 0 else np.zeros(3)
 
 
 def parse(compartments_raw, openings_raw, ship):

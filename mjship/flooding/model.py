@@ -2,25 +2,11 @@
 sec. 4 and appendix B, fig. 1: continuity of water and air in each compartment).
 
 State x = [V_w (n_c) water volumes m^3, M_a (n_c) air masses kg, W (n_o) water volume that has
-passed each opening m^3 (positive from its side 1 to side 2)]:
-
-    dV_w,i/dt = sum_openings Q_water (signed into i),   dM_a,i/dt = sum_openings Q_air (into i)
-    dW_j/dt   = Q_water through opening j
-
-The air volume is V_a = mu V_geom - V_w and its pressure follows the compartment's law
-(:mod:`mjship.flooding.air`). Water entering from the sea equals what is in the compartments:
-sum V_w(t) - sum V_w(0) = sum over sea openings W_j(t) (same flows, so exact to round-off).
-
-Time stepping: the seed integrates with the trapezoidal rule solved by Newton-Raphson (app. B eqs.
-84-93), implicit because an air cushion behind a large hole equalises in milliseconds. Default
-here: the L-stable two-stage Rosenbrock method ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999,
-gamma = 1 + 1/sqrt(2); second order), its Jacobian by forward differences evaluated in one
-vectorised batch; being a linear combination of right-hand sides it keeps the linear invariant
-(water in = water through the sea openings) exactly. Explicit Heun (the trapezoidal rule with an
-Euler predictor) and RK4 are kept for checks with small steps; for them the flows are regularised
-from the step (below). The ship's pose is frozen over the step. Within a step the level of
-each compartment is s(V) = s_0 + (V - V_0)/(mu A_fs), the exact level and free-surface area at
-the step's start (exact for wall-sided compartments; re-linearised every step).
+passed each opening m^3 (positive from its side 1 to side 2)]. Default time stepping: the
+L-stable two-stage Rosenbrock method ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999), which keeps
+the linear invariant (water in = water through the sea openings) exactly; explicit Heun and RK4
+are kept for checks. The ship's pose is frozen over a step. Method notes:
+docs/theory/flooding.md ("The flooding ODE and its time stepping").
 """
 from __future__ import annotations
 
@@ -88,15 +74,19 @@ class FloodingModel:
     # -- state ------------------------------------------------------------------------------
     @property
     def n_states(self):
+        """Length of the state vector, 2 n_c + n_o."""
         return 2 * self.nc + self.no
 
     def initial_state(self, volumes=None):
+        """State at t = 0: water volumes [m^3] (default the compartments' initial volumes), air at
+        atmospheric density in the rest of each capacity [kg], nothing through the openings."""
         vw = np.array([c.initial_volume for c in self.cs.items], float) if volumes is None \
             else np.asarray(volumes, float)
         m = self.rho_atm * np.maximum(self.cs.capacity - vw, 0.0)
         return np.concatenate((vw, m, np.zeros(self.no)))
 
     def split(self, x):
+        """(V_w [m^3], M_a [kg], W [m^3]) views of a state vector."""
         nc = self.nc
         return x[:nc], x[nc:2 * nc], x[2 * nc:]
 
@@ -179,6 +169,8 @@ class FloodingModel:
 
     # -- flows --------------------------------------------------------------------------------
     def levels(self, vw, snap):
+        """Earth heights [m] of the free surfaces for water volumes vw, linearised about the
+        snapshot (exact level and free-surface area at the step's start), clipped to the compartment."""
         return np.clip(snap.s0 + (vw - snap.V0) * snap.dsdV, snap.smin, snap.smax)
 
     def flows(self, x, snap, t):
@@ -197,6 +189,7 @@ class FloodingModel:
                            snap.dpw_reg, snap.dpa_reg, t >= S.t0)
 
     def rhs(self, x, snap, t, flows=None):
+        """Time derivative of the state x at time t [s] for the frozen pose of ``snap``."""
         q, m, _ = self.flows(x, snap, t) if flows is None else flows
         return np.concatenate((q @ self.Bw, m @ self.Bm, q @ self.Bo), axis=-1)
 

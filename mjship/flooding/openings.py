@@ -1,36 +1,11 @@
 """Openings and the flow through them in horizontal strips (Vredeveldt & Journee 1993, sec. 4.2-4.3).
 
-Kinds: ``damage`` (sea to a compartment, one position on the hull), ``duct`` (compartment to
-compartment, one end in each), ``vent`` (compartment to the atmosphere or to another compartment;
-one strip: "no subdivision into strips", sec. 4.3).
-
-Each opening is cut into n horizontal strips (horizontal in the hull frame; their earth heights
-follow the pose). Strip k has area dA_k and centre heights z1_k, z2_k (earth frame) at its two
-ends. The pressures at the ends are
-
-    P1_k = P_air,1 + rho g max(s_1 - z1_k, 0),   P2_k = P_air,2 + rho g max(s_2 - z2_k, 0)
-
-with s the earth height of the water surface on that side (the sea surface at the opening for
-the sea side) and P_air the air pressure there (P_atm outside; sec. 4.2, eq. for dP). The driving
-pressure difference of water is dP_w = P1_k - P2_k + rho g (z1_k - z2_k) (the column of water in
-a duct whose ends lie at different heights; zero for a hole in a plate), that of air
-dP_a = P1_k - P2_k. The side with the higher pressure pushes what is at the strip on its side:
-water if that end is below its water surface, air otherwise. So one rule covers both directions,
-partly submerged openings, water falling into a dry compartment and air escaping through the
-upper part of a damage hole.
-
-Water volume flow through a strip (Bernoulli with losses, sec. 4.2):
-
-    dQ = F dA sqrt(2 |dP_w| / rho) sign(dP_w),   F = 1 / sqrt(1 + K)
-
-K is the pressure-loss coefficient of the opening (entrance, friction, bends, valves) excluding
-the outflow dynamic head, so that dP = (1 + K) rho v^2 / 2; F is the IMO "dimensionless factor of
-reduction of speed through an equalisation device" (MSC.362(92) annex, 2.4; the seed's note to
-sec. 4.2 gives the same F = 1/sqrt(1 + K)). K = 0 is the ideal (Torricelli) opening; a sharp-edged
-orifice with contraction coefficient C_c has K = 1/C_c^2 - 1. Air flow: :mod:`mjship.flooding.air`.
-Regularisation: the flow is taken linear below a pressure dp_r (|dP|^(1/2) sign dP ->
-dP/(dP^2 + dp_r^2)^(1/4)) so that it is differentiable at an equalised level: about 1 Pa (0.1 mm
-of water) with the implicit step; chosen from the step size for explicit steps (model.py).
+Kinds: ``damage`` (sea to a compartment), ``duct`` (compartment to compartment), ``vent``
+(compartment to the atmosphere or another compartment, one strip). Strips are horizontal in the
+hull frame; their earth heights follow the pose. Water flow per strip (Bernoulli with losses):
+dQ = F dA sqrt(2 |dP_w| / rho) sign(dP_w), F = 1 / sqrt(1 + K) (IMO MSC.362(92) annex, 2.4),
+regularised to be linear below a small pressure dp_r; air flow: :mod:`mjship.flooding.air`.
+Pressures, directions and the regularisation: docs/theory/flooding.md ("Openings and water flow").
 """
 from __future__ import annotations
 
@@ -45,6 +20,7 @@ SEA, ATM = -1, -2          # side indices that are not compartments
 
 @dataclass
 class Opening:
+    """One opening between two spaces (fields commented below; positions in the hull frame [m])."""
     name: str
     kind: str                        # damage | duct | vent
     side1: int                       # SEA, ATM or compartment index (the "from" side)
@@ -62,10 +38,12 @@ class Opening:
 
     @property
     def F(self):
+        """IMO speed-reduction factor F = 1 / sqrt(1 + K)."""
         return 1.0 / np.sqrt(1.0 + self.k)
 
     @property
     def area(self):
+        """Opening area [m^2] (the ``area`` override, else from the shape)."""
         if self.area_override is not None:
             return self.area_override
         if self.shape == "circle":

@@ -1,16 +1,10 @@
 """Residual stability with frozen floodwater (Vredeveldt & Journee 1993, ch. 5 and Fig. 6.3).
 
 At an instant of a flooding run the water volume in each compartment is frozen; for each heel
-the water settles with its free surface horizontal (its centre from
-:mod:`mjship.flooding.compartments` at that heel and trim) and
-
-    M_r(phi) = rho g V (KN(phi) - KG sin phi) - M_k(phi),   GZ_res(phi) = M_r / (rho g V)
-    M_k(phi) = sum_i rho g v_i (y_i cos phi + (z_i - KG) sin phi)          (seed eq. 26)
-
-with V the displacement of ship plus floodwater (the added-weight method), KN from
-:func:`mjship.hydrostatics.gz_curve` at that displacement (free sinkage and trim), and y_i, z_i
-the water's centre in the hull frame (here the moment uses the exact rotation with the trim).
-Even a symmetrically flooded ship gets a heeling moment at heel from the free surfaces.
+the water settles with its free surface horizontal and GZ_res(phi) = M_r / (rho g V), with
+M_r = rho g V (KN(phi) - KG sin phi) - M_k(phi) and M_k the heeling moment of the floodwater
+(Vredeveldt & Journee 1993 eq. 26; added-weight method). Angles in rad, lengths in m, hull frame.
+Details: docs/theory/flooding.md ("Residual stability with frozen floodwater").
 """
 from __future__ import annotations
 
@@ -23,6 +17,7 @@ from mjship.conventions import rotation_matrix
 
 @dataclass
 class ResidualGZ:
+    """Residual stability curve of :func:`residual_gz` (fields commented below)."""
     heel: np.ndarray          # rad
     gz: np.ndarray            # residual lever [m], positive righting
     gz_ship: np.ndarray       # lever of the ship's weight and buoyancy alone at that displacement

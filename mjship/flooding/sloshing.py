@@ -43,6 +43,8 @@ class FloodwaterBodies:
         self._eps_i = 1e-9 * ref_mass * ref_length ** 2
 
     def edit_spec(self, spec, parent="hull"):
+        """Add the floodwater bodies (rigid part, pendulum on a hinge about x) under ``parent``
+        to the MuJoCo spec, with negligible mass until :meth:`update` sets it."""
         hull = spec.body(parent)
         tiny = [self._eps_i] * 3
         for nm in self.names:
@@ -100,6 +102,7 @@ class FloodwaterBodies:
         return m1, l
 
     def angles(self, data):
+        """Pendulum angles [rad] from MuJoCo data (zeros without sloshing)."""
         return data.qpos[self.qadr] if self.sloshing else np.zeros(len(self.names))
 
     def centres(self, data):
