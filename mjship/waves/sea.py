@@ -20,7 +20,21 @@ _ROUND = 1.5 * 2.0 ** 52  # adding and subtracting it rounds a float64 to an int
 
 
 class Sea:
-    """A linear sea: component arrays amplitude, omega, k, direction, phase (radians)."""
+    """A linear sea: component arrays amplitude, omega, k, direction, phase (radians).
+
+    Parameters
+    ----------
+    amplitude : (n,) array [m]; omega : (n,) array [rad/s].
+    direction : float or (n,) array, direction of travel [rad] (0 +x, pi head seas).
+    phase : float or (n,) array [rad].
+    depth : float, water depth [m] (inf: deep water); g [m/s^2]; rho [kg/m^3].
+    ramp : float, start-up ramp duration [s].
+    frame_speed : float, speed U [m/s] of the coordinate frame along +x.
+    stretching : {"none", "wheeler", "vertical"}, kinematics above z = 0.
+    precision : {"double", "single"}, trigonometry precision.
+    k : (n,) array or None, wavenumbers [1/m] (default from the dispersion relation).
+    info : dict or None, provenance kept with the sea.
+    """
 
     def __init__(self, amplitude, omega, direction=0.0, phase=0.0, depth=np.inf, g=G,
                  rho=RHO_SEA, ramp=0.0, frame_speed=0.0, stretching="none", precision="double",
@@ -72,6 +86,7 @@ class Sea:
 
     @property
     def n_components(self):
+        """Number of components."""
         return self.amplitude.size
 
     @property
@@ -90,17 +105,42 @@ class Sea:
         return self.omega - self.k * self.frame_speed * self._cb
 
     def with_frame_speed(self, speed):
-        """The same sea seen from a frame moving with ``speed`` [m/s] along +x."""
+        """The same sea seen from a frame moving with ``speed`` along +x.
+
+        Parameters
+        ----------
+        speed : float [m/s].
+
+        Returns
+        -------
+        Sea
+        """
         out = self.copy()
         out.frame_speed = float(speed)
         return out
 
     def copy(self):
+        """An independent copy.
+
+        Returns
+        -------
+        Sea
+        """
         return Sea(self.amplitude, self.omega, self.direction, self.phase, self.depth, self.g,
                    self.rho, self.ramp, self.frame_speed, self.stretching, self.precision,
                    k=self.k, info=self.info)
 
     def ramp_factor(self, t):
+        """Start-up ramp r(t) = (1 - cos(pi t / T_ramp)) / 2 on [0, T_ramp), 0 before, 1 after.
+
+        Parameters
+        ----------
+        t : float or array [s].
+
+        Returns
+        -------
+        array like t.
+        """
         t = np.asarray(t, dtype=float)
         if self.ramp <= 0:
             return np.ones_like(t)
@@ -171,7 +211,17 @@ class Sea:
 
     # -- public kinematics ----------------------------------------------------------------
     def elevation(self, x, y, t):
-        """Free-surface elevation [m] at points (x, y) (any broadcastable shapes), time t."""
+        """Free-surface elevation at points (x, y) and time t.
+
+        Parameters
+        ----------
+        x, y : arrays (broadcastable) [m].
+        t : float [s].
+
+        Returns
+        -------
+        array [m], the broadcast shape.
+        """
         t = self._check_t(t)
         shape, (x, y) = self._flat(x, y)
         c, _ = self._trig(self._phase(x, y, t))
@@ -204,30 +254,71 @@ class Sea:
         return shape, r * np.column_stack([uh, w]).astype(float)
 
     def velocity(self, x, y, z, t):
-        """Water particle velocity [m/s] (..., 3), earth-fixed axes, at points (x, y, z)."""
+        """Water particle velocity, earth-fixed axes.
+
+        Parameters
+        ----------
+        x, y, z : arrays (broadcastable), points in the (moving) sea frame [m], z up from the calm
+            surface.
+        t : float, time [s].
+
+        Returns
+        -------
+        (..., 3) array [m/s].
+        """
         shape, v = self._kin(x, y, z, t, "v")
         return v.reshape(shape + (3,))
 
     def acceleration(self, x, y, z, t):
-        """Local water acceleration dv/dt [m/s^2] (..., 3) (linear theory)."""
+        """Local water acceleration dv/dt (linear theory).
+
+        Parameters
+        ----------
+        x, y, z : arrays (broadcastable), points in the (moving) sea frame [m], z up from the calm
+            surface.
+        t : float, time [s].
+
+        Returns
+        -------
+        (..., 3) array [m/s^2].
+        """
         shape, a = self._kin(x, y, z, t, "a")
         return a.reshape(shape + (3,))
 
     def pressure(self, x, y, z, t):
-        """Dynamic pressure [Pa] -rho dphi/dt (add -rho g z for the total gauge pressure)."""
+        """Dynamic pressure -rho dphi/dt (add -rho g z for the total gauge pressure).
+
+        Parameters
+        ----------
+        x, y, z : arrays (broadcastable), points in the (moving) sea frame [m], z up from the calm
+            surface.
+        t : float, time [s].
+
+        Returns
+        -------
+        array [Pa].
+        """
         shape, p = self._kin(x, y, z, t, "p")
         return p.reshape(shape)
 
     def elevation_and_pressure(self, x, y, z, t, wet_only=False):
-        """Elevation eta(x, y, t) [m] and dynamic pressure p(x, y, z, t) [Pa] at the same points
-        from one phase and cosine pass: the values of :meth:`elevation` and :meth:`pressure`
-        (to rounding in double precision; the body-nonlinear plugins' hot path).
+        """Elevation and dynamic pressure at the same points from one phase and cosine pass.
 
-        wet_only: compute p only at points below the surface (z <= eta) and return 0 at the
-        others (their pressure is an extension, not physics; this skips the depth factors
-        there). Precision "single": the phases are formed in float32 about the points' centroid
-        (the per-component offset, reduced modulo 2 pi, in float64), so they stay small and the
-        error is that of the float32 cosine (~1e-6 rad, relative ~1e-6 of the amplitude sum)."""
+        The values of :meth:`elevation` and :meth:`pressure` (to rounding in double precision; the
+        body-nonlinear plugins' hot path). Precision "single": phases formed in float32 about the
+        points' centroid (error ~1e-6 of the amplitude sum).
+
+        Parameters
+        ----------
+        x, y, z : arrays (broadcastable), points in the (moving) sea frame [m], z up from the calm
+            surface.
+        t : float, time [s].
+        wet_only : bool, compute p only at points with z <= eta, 0 elsewhere.
+
+        Returns
+        -------
+        eta : array [m]; p : array [Pa].
+        """
         t = self._check_t(t)
         shape, (x, y, z) = self._flat(x, y, z)
         r = float(self.ramp_factor(t))
@@ -259,7 +350,18 @@ class Sea:
         return eta.reshape(shape), p.reshape(shape)
 
     def potential(self, x, y, z, t):
-        """Velocity potential [m^2/s] (no stretching; for checks of the boundary conditions)."""
+        """Velocity potential (no stretching; for checks of the boundary conditions).
+
+        Parameters
+        ----------
+        x, y, z : arrays (broadcastable), points in the (moving) sea frame [m], z up from the calm
+            surface.
+        t : float, time [s].
+
+        Returns
+        -------
+        array [m^2/s].
+        """
         t = self._check_t(t)
         shape, (x, y, z) = self._flat(x, y, z)
         theta = self._phase(x, y, t)
@@ -270,8 +372,18 @@ class Sea:
         return (np.sin(theta) * fp) @ coef * float(self.ramp_factor(t))
 
     def elevation_series(self, t, x=0.0, y=0.0, chunk=4096):
-        """Elevation at one point (x, y) for an array of times (chunked so that 3-hour
-        records with hundreds of components stay fast and small in memory)."""
+        """Elevation at one point for an array of times (chunked for long records).
+
+        Parameters
+        ----------
+        t : (m,) array [s].
+        x, y : float, point [m].
+        chunk : int, times per chunk.
+
+        Returns
+        -------
+        (m,) array [m].
+        """
         t = np.asarray(t, dtype=float).ravel()
         kx, ky = self._kxy
         c0 = kx * float(x) + ky * float(y) + self.phase
@@ -285,8 +397,14 @@ class Sea:
 
     # -- dataset round trip ---------------------------------------------------------------
     def to_dataset(self):
-        """xarray Dataset: wave_amplitude, wave_omega, wave_k, wave_direction, wave_phase over
-        dim "component"; depth, rho, g, ramp, frame speed, stretching as wave_* attributes."""
+        """The sea as an xarray Dataset.
+
+        Returns
+        -------
+        xarray.Dataset
+            wave_amplitude, wave_omega, wave_k, wave_direction, wave_phase over dim "component";
+            depth, rho, g, ramp, frame speed, stretching as wave_* attributes.
+        """
         import json
 
         import xarray as xr
@@ -312,7 +430,16 @@ class Sea:
 
     @classmethod
     def from_dataset(cls, ds):
-        """Rebuild a Sea from :meth:`to_dataset`'s variables (e.g. from a simulation record)."""
+        """Rebuild a Sea from :meth:`to_dataset`'s variables (e.g. from a simulation record).
+
+        Parameters
+        ----------
+        ds : xarray.Dataset
+
+        Returns
+        -------
+        Sea
+        """
         import json
         a = ds.attrs
         depth = a.get("wave_depth", a.get("depth", -1.0))
