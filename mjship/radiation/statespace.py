@@ -280,7 +280,6 @@ def fit_state_space(model: RadiationModel, tol=0.005, max_pairs=14, omega_max=No
     wN = model.omega[-1]
     omega_max = 3.0 * wN if omega_max is None else omega_max
     w = np.linspace(omega_max / n_omega, omega_max, n_omega)
-    s = 1j * w
     Hd = model.H(w)
     w_chk = np.linspace(omega_max / (4 * n_omega), 4 * omega_max, 8 * n_omega)
     zero_dc = model.forward_speed == 0.0
