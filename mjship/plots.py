@@ -48,7 +48,21 @@ def _title(ds, what):
 
 
 def plot_motions(ds, path):
-    """Six panels: displacement from the calm-water equilibrium of each DOF against time."""
+    """Six panels: displacement from the calm-water equilibrium of each DOF against time
+    (translations in m, rotations in deg).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Run record (see :mod:`mjship.io.records`).
+    path : str or pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG written.
+    """
     t = ds["time"].values
     var = "displacement" if "displacement" in ds else "position"
     x = ds[var].values
@@ -70,7 +84,20 @@ def plot_motions(ds, path):
 
 
 def plot_forces(ds, path):
-    """Six panels: each plugin's force (earth frame) and moment about G against time."""
+    """Six panels: each plugin's force (earth frame) [N] and moment about G [N m] against time.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Run record (see :mod:`mjship.io.records`).
+    path : str or pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG written.
+    """
     t = ds["time"].values
     f = ds["force"].values
     plugins = [str(p) for p in ds["plugin"].values]
@@ -133,7 +160,22 @@ def plot_outputs(ds, owner, items, path):
 
 
 def plot_wave_elevation(ds, sea, path):
-    """Wave elevation at the mean position of G, with heave, against time."""
+    """Wave elevation at the mean position of G, with heave, against time.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Run record.
+    sea : mjship.waves.Sea
+        The record's sea.
+    path : str or pathlib.Path
+        PNG file to write.
+
+    Returns
+    -------
+    pathlib.Path
+        The PNG written.
+    """
     t = ds["time"].values
     p = ds["position"].values
     x0, y0 = float(np.mean(p[:, 0])), float(np.mean(p[:, 1]))
@@ -155,9 +197,23 @@ def plot_wave_elevation(ds, sea, path):
 
 
 def plot_record(ds, outdir, prefix=""):
-    """Time-series plots of a record into ``outdir``: motions, plugin forces, the wave elevation
-    at the ship (when the record has a sea) and each plugin's recorded outputs.
-    Returns the list of PNG paths."""
+    """Time-series plots of a record: motions, plugin forces, the wave elevation at the ship
+    (when the record has a sea) and each plugin's recorded outputs.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset or str or pathlib.Path
+        Run record, or the path of its netCDF file (at least two time steps).
+    outdir : str or pathlib.Path
+        Directory for the PNG files.
+    prefix : str
+        Prefix of the file names.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The PNGs written.
+    """
     if isinstance(ds, (str, Path)):
         ds = load_record(ds)
     if "time" not in ds.coords or ds.sizes.get("time", 0) < 2:
