@@ -3,28 +3,41 @@
     F_i = -B1_ij nu_j - B2_i |nu_i| nu_i
 
 nu = [earth-frame velocity of G, body-frame angular velocity]; the damping moment acts about the
-body axes and is returned rotated to the earth frame. B1 is given as a 6x6 matrix or its
-diagonal [N s/m, N m s/rad], B2 as 6 diagonal values [N s^2/m^2, N m s^2/rad^2]. For roll this
-is the classical B44 phi_dot + B44q |phi_dot| phi_dot form (e.g. Himeno 1981, eq. 1).
-Parameters: ``linear`` and ``quadratic``; ``critical_fraction`` (6 values) sets B1 from a
-fraction zeta of critical damping 2 zeta sqrt((M + A) C) per DOF, using the ship's mass
-matrix, the plugin ``added_mass`` values given here (6 values, default 0) and ``stiffness``.
+body axes and is returned rotated to the earth frame (without the quadratic part the load is
+declared as LinearTerms, a generalised force in the same coordinates). For roll this is the
+classical B44 phi_dot + B44q |phi_dot| phi_dot form (Himeno 1981, eq. 1). ``critical_fraction``
+adds to B1 the diagonal 2 zeta_i sqrt((M_ii + A_ii) C_ii), a fraction zeta_i of the critical
+damping of each DOF taken alone, with the ship's rigid-body mass M, the ``added_mass`` given
+here and the hydrostatic stiffness C (``stiffness``, or computed from the hull).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from mjship.sim.plugin import LinearTerms, Plugin
+from mjship.sim.plugin import LinearTerms, Parameter, Plugin
 from mjship.sim.params import Params
 
 
 class Damping(Plugin):
+    """Linear (6x6) plus diagonal quadratic damping on the free joint's velocities."""
+
     name = "damping"
+    parameters = (
+        Parameter("linear", "N s/m, N m s/rad", "[0, 0, 0, 0, 0, 0]",
+                  "B1: 6 diagonal values or a 6x6 matrix"),
+        Parameter("quadratic", "N s^2/m^2, N m s^2/rad^2", "[0, 0, 0, 0, 0, 0]",
+                  "B2: 6 diagonal values"),
+        Parameter("critical_fraction", "1", "none",
+                  "6 fractions of critical damping, added to B1"),
+        Parameter("added_mass", "kg, kg m^2", "[0, 0, 0, 0, 0, 0]",
+                  "diagonal added mass used with critical_fraction"),
+        Parameter("stiffness", "N/m, N m/rad", "the hull's hydrostatic stiffness",
+                  "diagonal stiffness used with critical_fraction"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario,
-                   {"linear", "quadratic", "critical_fraction", "added_mass", "stiffness"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         B1 = p.matrix6("linear", np.zeros((6, 6)))
         zeta = p.vector("critical_fraction", 6)
         if zeta is not None:
@@ -40,11 +53,13 @@ class Damping(Plugin):
         self._quadratic = bool(np.any(self.B2))
 
     def linear_terms(self):
+        """D = B1 when there is no quadratic part, else None (the force is then evaluated)."""
         if self._quadratic:
             return None
         return LinearTerms(np.zeros(6), np.zeros((6, 6)), self.B1)
 
     def force(self, t, state, x):
+        """-(B1 nu + B2 |nu| nu), the moment rotated from the body to the earth axes."""
         nu = state.nu
         f = self.B1 @ nu
         if self._quadratic:

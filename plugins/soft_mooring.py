@@ -8,27 +8,34 @@ well above the wave periods) or an idealised autopilot for yaw. The hull has no 
 restoring in these modes, so without it a free run drifts and turns under second-order and
 slowly varying loads. With natural periods T_i far above the wave periods the first-order
 response is unaffected (the spring force is (T_wave / T_i)^2 of the inertia force).
-Linear in the state (generalised force, mjship.sim.plugin). Parameters: ``periods`` [s]
-(3 values, surge sway yaw, default 60 s), ``damping_ratio`` (default 0.2), ``added_mass``
-(3 values, A11 A22 A66 used in the stiffness, default 0).
+Declared as LinearTerms: a generalised force (surge and sway in the earth frame, the yaw moment
+about the body z axis). M_ii are the ship's mass and I_zz, A_ii the ``added_mass`` given here.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from mjship.errors import InputError
-from mjship.sim.plugin import LinearTerms, Plugin
+from mjship.sim.plugin import LinearTerms, Parameter, Plugin
 from mjship.sim.params import Params
 
 _DOFS = (0, 1, 5)
 
 
 class SoftMooring(Plugin):
+    """Springs and dampers on surge, sway and yaw, tuned to given natural periods."""
+
     name = "soft_mooring"
+    parameters = (
+        Parameter("periods", "s", "[60, 60, 60]", "natural periods T of surge, sway, yaw"),
+        Parameter("damping_ratio", "1", "0.2", "fraction zeta of critical damping"),
+        Parameter("added_mass", "kg, kg, kg m^2", "[0, 0, 0]",
+                  "A11, A22, A66 added to the mass in k and c"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario, {"periods", "damping_ratio", "added_mass"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         T = p.vector("periods", 3, np.full(3, 60.0))
         if np.any(T <= 0):
             raise InputError("must be positive", file=p.file, field=p.field("periods"),
@@ -43,6 +50,7 @@ class SoftMooring(Plugin):
         self.D[_DOFS, _DOFS] = 2 * zeta * M * w
 
     def linear_terms(self):
+        """K = diag k_i, D = diag c_i on surge, sway and yaw."""
         return LinearTerms(np.zeros(6), self.K, self.D)
 
 
