@@ -5,7 +5,7 @@ The public API (imported on first use, so ``import mjship`` stays light):
 
 - :class:`Ship` (ship files), :class:`Scenario` (scenario files), :func:`simulate` and
   :class:`Simulation` (the MuJoCo run);
-- the plugin interface: :class:`Plugin`, :class:`Params`, :class:`ShipState`,
+- the plugin interface: :class:`Plugin`, :class:`Parameter`, :class:`Params`, :class:`ShipState`,
   :class:`ShipStates`, :class:`LinearTerms`, :class:`SetupContext`, :class:`SpecContext`;
 - files: :func:`load_record`, :func:`save_record`, :func:`load_hydrodb`, :func:`save_hydrodb`;
 - :class:`Sea` (waves), :class:`InputError` (every input error names file, field and value).
@@ -24,7 +24,8 @@ __version__ = "0.1.0"
 _API = {
     "Ship": "mjship.ship", "Scenario": "mjship.sim.scenario",
     "simulate": "mjship.sim.simulation", "Simulation": "mjship.sim.simulation",
-    "Plugin": "mjship.sim.plugin", "ShipState": "mjship.sim.plugin",
+    "Plugin": "mjship.sim.plugin", "Parameter": "mjship.sim.plugin",
+    "ShipState": "mjship.sim.plugin",
     "ShipStates": "mjship.sim.plugin", "LinearTerms": "mjship.sim.plugin",
     "SetupContext": "mjship.sim.plugin", "SpecContext": "mjship.sim.plugin",
     "Params": "mjship.sim.params",

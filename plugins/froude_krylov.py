@@ -45,7 +45,7 @@ class FroudeKrylov(WaveExcitation):
         super().__init__(ship, params, scenario)
         self.diffraction = bool(self.p.params.get("diffraction", True))
         if scenario is not None:
-            for i, (name, _) in enumerate(getattr(scenario, "plugins", [])):
+            for i, (name, *_) in enumerate(getattr(scenario, "plugins", [])):
                 if name.rsplit(":", 1)[-1] in _EXCLUSIVE:
                     raise InputError(
                         "froude_krylov integrates the hydrostatic and Froude-Krylov pressure "

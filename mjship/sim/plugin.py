@@ -186,6 +186,28 @@ class LinearTerms:
 
 
 @dataclass(frozen=True)
+class Parameter:
+    """One scenario-file parameter of a plugin, for its catalogue entry and key check.
+
+    Attributes
+    ----------
+    name : str
+        The key in the ``[[plugins]]`` table.
+    unit : str
+        SI unit ("" for text or choices, "1" for dimensionless numbers).
+    default : str
+        The default as a reader would write it ("required" when there is none).
+    doc : str
+        What it sets, in a few words.
+    """
+
+    name: str
+    unit: str = ""
+    default: str = "required"
+    doc: str = ""
+
+
+@dataclass(frozen=True)
 class SpecContext:
     """What ``edit_spec`` gets: the ship, the hull body of the spec and the instance's names.
 
@@ -270,12 +292,20 @@ class Plugin:
         True when ``force`` is identically zero (e.g. added mass only): it is then not called.
     output_units : dict
         Units of the ``outputs()`` entries (name -> unit string, "1" for dimensionless).
+    parameters : tuple of Parameter
+        The scenario-file keys it reads (``Params(..., allowed=self.parameter_names())``).
     """
 
     name = "plugin"
     n_states = 0
     force_free = False
     output_units: dict = {}
+    parameters: tuple = ()
+
+    @classmethod
+    def parameter_names(cls):
+        """The set of keys this plugin accepts (from ``parameters``)."""
+        return {p.name for p in cls.parameters}
 
     def __init__(self, ship, params: dict | None = None, scenario=None):
         """Parameters: ship (:class:`mjship.ship.Ship`), params (this plugin's table of the
@@ -353,7 +383,11 @@ def edit_spec_namespaced(plugin, spec, ctx: SpecContext, file=None):
     """Run ``plugin.edit_spec`` and prefix every name it added with ``ctx.prefix``."""
     before = _elements(spec)
     old = {k: {id(e) for e in v} for k, v in before.items()}
-    plugin.edit_spec(spec, ctx)
+    try:
+        plugin.edit_spec(spec, ctx)
+    except ValueError as exc:  # MjSpec refuses a repeated name as it is added
+        raise InputError(f"cannot add its MuJoCo elements: {exc}", file=file,
+                         field=f"plugins.{ctx.label}") from None
     for k in _SPEC_LISTS:
         for e in getattr(spec, k):
             if id(e) not in old[k] and e.name and not e.name.startswith(ctx.prefix):
@@ -368,5 +402,5 @@ def edit_spec_namespaced(plugin, spec, ctx: SpecContext, file=None):
     return spec
 
 
-__all__ = ["Plugin", "ShipState", "ShipStates", "LinearTerms", "SpecContext", "SetupContext",
-           "edit_spec_namespaced"]
+__all__ = ["Plugin", "Parameter", "ShipState", "ShipStates", "LinearTerms", "SpecContext",
+           "SetupContext", "edit_spec_namespaced"]
