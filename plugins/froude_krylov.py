@@ -1,5 +1,5 @@
-"""Body-nonlinear wave excitation: incident-wave pressure on the instantaneous wetted hull, plus
-the linear diffraction force.
+"""Body-nonlinear wave excitation: the incident-wave pressure (hydrostatic plus Froude-Krylov)
+integrated over the instantaneous wetted hull, plus the linear diffraction force.
 
     F = -int_{S_w(t)} p n dS + F_diff(t),   M_G = -int_{S_w(t)} p (r - r_G) x n dS + M_diff(t)
     p = -rho g z + p_dyn(x, y, z, t)        below the incident surface z = eta(x, y, t)
@@ -8,38 +8,44 @@ S_w(t) is the part of the hull mesh under the incident wave surface at the curre
 clipping by z = eta, mjship.geometry.clip.WettedSurface), p the hydrostatic plus the dynamic
 (Airy) pressure of the sea, with the sea's own treatment above the mean level (``stretching`` in
 [waves]: "none" = e^{kz} extrapolation, "wheeler" = Wheeler stretching, for which the total
-pressure vanishes on the surface). This is the hydrostatics and Froude-Krylov on the
-instantaneous hull relative to the wave profile of Trincas (seed 004, sec. 3: forces "computed
-with reference to the instantaneous hull") and Lin & Kuang (seed 000, eqs 9-13: pressure force
-and moment on the instantaneous wetted surface). The scattering part stays linear: the HydroDB's
+pressure vanishes on the surface; docs/theory/waves.md). This is the hydrostatic and
+Froude-Krylov force on the instantaneous hull relative to the wave profile of Trincas ("Safety
+for damaged vessels as probability of non-capsizing in following seas", sec. 3: forces computed
+with reference to the instantaneous hull) and of Lin & Kuang 2008 (eqs 9-13: pressure force and
+moment on the instantaneous wetted surface). The scattering part stays linear: the HydroDB's
 ``diffraction_force`` summed over the components like plugins/wave_excitation.py (same
-encounter-frequency phase, heading symmetry and error checks), Vredeveldt & Journee's way of
-adding nonlinear terms to the linear Cummins equations (seed 002 sec. 3.2).
+encounter-frequency phase, heading symmetry and error checks, here with the phase following
+the actual position of G by default, as the pressure integral does), which is how Vredeveldt &
+Journee 1993 (sec. 3.2) add nonlinear terms to the linear Cummins equations.
 
 The hydrostatic part is the restoring force: use this plugin INSTEAD of linear_hydrostatics,
 nonlinear_hydrostatics and wave_excitation (it would otherwise count buoyancy or the
 Froude-Krylov force twice; the plugin refuses a scenario that also lists one of them). Gravity
-is MuJoCo's. Earth-frame force, moment about G. In small waves and motions it reduces to
-C eta + F_FK + F_diff of the linear model (tests/test_timedomain_froude_krylov.py).
-
-Parameters: ``hydrodb`` (path; its diffraction_force), ``diffraction`` (true; false drops it),
-``symmetric``, ``position`` (default "actual": the diffraction phase follows the hull like the
-pressure integral does), ``dofs`` (for the diffraction part), ``speed``.
+is MuJoCo's. Earth-frame force, moment about G along the earth axes. In small waves and motions
+it reduces to C eta + F_FK + F_diff of the linear model (tests/test_timedomain_froude_krylov.py).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from mjship.errors import InputError
-from mjship.plugins.wave_excitation import WaveExcitation
+from mjship.plugins.wave_excitation import WaveExcitation, with_defaults
+from mjship.sim.plugin import Parameter
 
 _EXCLUSIVE = ("linear_hydrostatics", "nonlinear_hydrostatics", "wave_excitation")
 
 
 class FroudeKrylov(WaveExcitation):
+    """Hydrostatic and Froude-Krylov pressure on the wetted hull under the wave, plus diffraction."""
+
     name = "froude_krylov"
     variable = "diffraction_force"
     default_position = "actual"  # the pressure integral sees the actual hull position too
+    parameters = with_defaults(
+        WaveExcitation.parameters, variable=f'"{variable}"',
+        position=f'"{default_position}"') + (
+        Parameter("diffraction", "", "true", "add the linear diffraction force"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
@@ -57,10 +63,8 @@ class FroudeKrylov(WaveExcitation):
         self.rho, self.g = ship.rho, ship.g
         self._out = {}
 
-    def allowed(self):
-        return super().allowed() | {"diffraction"}
-
     def setup(self, ctx):
+        """Set up the diffraction sum and the bounds used to skip surely dry vertices."""
         super().setup(ctx)
         self.sea_obj = sea = ctx.sea
         self._a_sum = float(np.sum(sea.amplitude)) if sea is not None else 0.0
@@ -124,6 +128,7 @@ class FroudeKrylov(WaveExcitation):
         return eta, p
 
     def force(self, t, state, x):
+        """The pressure integral under the incident surface, plus the diffraction force."""
         sea = self.sea_obj
         if sea is None:
             F, M = self.surface.hydrostatic_wrench(state.R, state.pos, self.rho, self.g)

@@ -1,41 +1,40 @@
-"""Linear wave excitation: the HydroDB's exciting-force transfer functions summed over the sea.
-
-Superposition of the first-order exciting forces of the sea's components (Lewis's spectral
-superposition, seed 003; the right-hand side X_k(t) of the Cummins equations, seed 002 sec. 2.2):
+"""Linear wave excitation: the HydroDB's first-order exciting-force transfer functions summed
+over the components of the sea.
 
     F_i(t) = r(t) sum_c a_c Re( X_i(omega_c, beta_c) exp(i theta_c) ),
-    theta_c = k_c (x_r cos beta_c + y_r sin beta_c) - omega_e,c t + phi_c,
+    theta_c = k_c (x_r cos beta_c + y_r sin beta_c) - omega_e,c t + phi_c
 
-with Capytaine's signs (mjship.hydrodb: X per unit amplitude of the incident wave
-eta = Re(exp(i k (x cos b + y sin b) - i omega t)) at the phase reference, G's horizontal
-position), the sea's ramp r(t), and the ship's motion through the sea: in the seakeeping frame
-that moves with the sea's ``frame_speed`` U the phase advances at the encounter frequency
-omega_e = omega - k U cos beta (mjship.waves.sea) and (x_r, y_r) is the reference point's mean
-position (``position = "mean"``, default, linear theory) or its actual horizontal position
-(``position = "actual"``, which lets slow drift shift the phase).
+This is the spectral superposition of the sea's components (Lewis, St. Denis & Pierson, in
+Davidson Laboratory TM-136 1963) giving the exciting force on the right-hand side of the
+Cummins equations (Cummins 1962; Vredeveldt & Journee 1993 sec. 2.2). Conventions: Capytaine's
+signs (mjship.hydrodb: X per unit amplitude of the incident wave
+eta = Re(exp(i k (x cos b + y sin b) - i omega t)) at the phase reference), moved from the
+database's reference point to G by the rigid-body transfer; r(t) is the sea's ramp. In the
+seakeeping frame, which moves with the sea's ``frame_speed`` U, the phase advances at the
+encounter frequency omega_e = omega - k U cos beta (mjship.waves.sea; docs/theory/waves.md), and
+(x_r, y_r) is G's mean horizontal position (``position = "mean"``, linear theory) or its actual
+one (``"actual"``, which lets slow drift shift the phase). The force is in the earth frame and
+the moment about G along the earth axes. The plugin records the incident elevation at the
+reference point (``eta_ref``).
 
 X(omega, beta) is interpolated linearly (complex values) in omega and in beta on the database
-grid, across heading intervals of at most 45 deg (wider gaps only at the listed headings). Headings outside the database are mapped by port-starboard symmetry when
-``symmetric = true`` (default): beta -> 2 pi - beta with the sign of Sway, Roll and Yaw reversed;
-anything still outside raises InputError with the covered range, as do component frequencies
-outside the database and a time step longer than a tenth of the shortest encounter period.
-Forward speed: the database's forward_speed must equal the sea's frame speed (its X are then the
-speed-dependent ones).
-
-Parameters: ``hydrodb`` (path), ``variable`` ("excitation_force" default; the body-nonlinear
-Froude-Krylov plugin uses "diffraction_force"), ``dofs`` (DOF names, default all), ``symmetric``,
-``position``, ``speed`` (m/s, selects a multi-speed database; default the sea's frame speed).
-Output: the wave elevation at the reference point (``eta_ref``).
+grid, across heading intervals of at most 45 deg (wider gaps only at the listed headings).
+Headings outside the database are mapped by port-starboard symmetry when ``symmetric = true``:
+beta -> 2 pi - beta with the sign of Sway, Roll and Yaw reversed; anything still outside raises
+InputError with the covered range, as do component frequencies outside the database and a time
+step longer than a tenth of the shortest encounter period. Forward speed: the database's
+forward_speed must equal the sea's frame speed (its X are then the speed-dependent ones).
 """
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
-from mjship.sim.plugin import Plugin
+from mjship.sim.plugin import Parameter, Plugin
 from mjship.sim.params import Params
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
 
@@ -102,6 +101,7 @@ def interpolate_excitation(ds, omega, beta, variable="excitation_force", symmetr
 
 
 def check_dt_for_sea(sea, dt, file=None):
+    """Refuse a time step ``dt`` [s] longer than a tenth of the sea's shortest encounter period."""
     we = np.abs(sea.encounter_omega)
     we = we[sea.amplitude > 0]
     if we.size and dt > 2 * np.pi / (SAMPLES_PER_PERIOD * we.max()):
@@ -112,14 +112,33 @@ def check_dt_for_sea(sea, dt, file=None):
                          value=dt)
 
 
+def with_defaults(parameters, **defaults):
+    """``parameters`` with the defaults of the named ones replaced (for subclasses)."""
+    return tuple(replace(p, default=defaults[p.name]) if p.name in defaults else p
+                 for p in parameters)
+
+
 class WaveExcitation(Plugin):
+    """The linear exciting force of a HydroDB variable, summed over the sea's components."""
+
     name = "wave_excitation"
     variable = "excitation_force"
     default_position = "mean"
+    output_units = {"eta_ref": "m"}
+    parameters = (
+        Parameter("hydrodb", "", "required", "HydroDB file, relative to the scenario file"),
+        Parameter("variable", "", f'"{variable}"', "HydroDB variable of the transfer functions"),
+        Parameter("dofs", "", "all six", "DOF names that receive the force"),
+        Parameter("symmetric", "", "true", "mirror headings outside the database (port-starboard)"),
+        Parameter("position", "", f'"{default_position}"',
+                  'phase reference: "mean" or "actual" position of G'),
+        Parameter("speed", "m/s", "the sea's frame speed",
+                  "the speed picked from a multi-speed database"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario, self.allowed())
+        p = Params(self.name, params, scenario, self.parameter_names())
         self.p = p
         self.ds = p.hydrodb()
         self.var = p.params.get("variable", self.variable)
@@ -133,10 +152,8 @@ class WaveExcitation(Plugin):
         self.active = act
         self.speed = p.params.get("speed")
 
-    def allowed(self):
-        return {"hydrodb", "variable", "dofs", "symmetric", "position", "speed"}
-
     def setup(self, ctx):
+        """Interpolate X at the sea's components, move it to G and precompute the phases."""
         sea = ctx.sea
         file = ctx.scenario_file
         self.n_states = 0
@@ -196,6 +213,7 @@ class WaveExcitation(Plugin):
         return 0.0 if t <= 0 else 0.5 * (1 - math.cos(math.pi * t / T))
 
     def force(self, t, state, x):
+        """The component sum at time t (zero in calm water)."""
         if self.Xr is None:
             return np.zeros(6)
         th = self._theta(t, state)
@@ -206,6 +224,7 @@ class WaveExcitation(Plugin):
         return f * self._r
 
     def outputs(self):
+        """``eta_ref``: the ramped incident elevation at the phase reference [m]."""
         if self._th is None:
             return {"eta_ref": 0.0}
         return {"eta_ref": self._r * float(self.sea.amplitude @ np.cos(self._th))}
