@@ -1,55 +1,30 @@
-"""Radiation forces of the Cummins equation (seed 003 eq. [24]; seed 002 sec. 2.2 and 3.2):
+"""Radiation forces of the Cummins equation: the infinite-frequency added mass and the memory of
+the hull's past velocities, from a HydroDB's added mass and damping.
 
     F_rad = -A_inf nu_dot - B_inf nu - C_U eta - int_0^t_max K(tau) nu(t - tau) dtau
 
-A_inf is returned by ``added_mass()`` so the core includes it exactly in the mass matrix; the
-memory term comes from :mod:`mjship.radiation` (K(t) from B(omega), Ogilvie's relations) in one of
-two interchangeable forms:
-
-``form = "statespace"`` (default): the fitted model x' = A x + B nu, mu = C x (stable, passive,
-    fit tolerance ``tol``), advanced exactly: x_{n+1} = Phi x_n + G0 nu_n + G1 (nu_{n+1} - nu_n),
-    the matrix-exponential solution for a velocity linear over the step (first-order hold).
-``form = "convolution"``: the trapezoidal sum dt sum_m w_m K(m dt) nu_{n-m} over the stored
-    velocity history (the plugin state), K evaluated exactly at the multiples of dt.
-
-Consistency with MuJoCo's semi-implicit Euler (mjship.sim.simulation): the force at step n uses
-x_n and nu_n, i.e. the memory of the velocity history up to t_n, evaluated once per step with
-nothing frozen across sub-steps (Euler has none); after the step the core passes
-nu_{n+1} = nu_n + dt nu_dot_n (``state.nu_next``), the velocity the position update used, and the
-state advances over [t_n, t_{n+1}] with the velocity interpolated linearly between nu_n and
-nu_{n+1}. For a continuous velocity that is second-order accurate, like the trapezoidal
-convolution, so both forms give the same response to O(dt^2).
+(Cummins 1962, as given in Davidson Laboratory TM-136 1963 eq. [24]; Vredeveldt & Journee 1993
+sec. 2.2 and 3.2). A_inf is returned by ``added_mass()``, so the core includes it exactly in the
+mass matrix. K(t) comes from B(omega) by Ogilvie's relations (Ogilvie 1964;
+mjship/radiation/retardation.py, docs/theory/radiation.md), used either as a fitted state-space
+model advanced exactly over each step (``form = "statespace"``, mjship/radiation/statespace.py)
+or as a trapezoidal convolution over the stored velocity history (``form = "convolution"``).
 
 Frames (linear seakeeping, small angles): nu = [velocity of G in the earth (seakeeping) frame,
-angular velocity in the earth frame]; force in the earth frame, moment about G. The database is
-about its ``rotation_center``; matrices are moved to G when that differs (rigid-body transfer
-T^T M T). Velocities before t = 0 are zero (the Cummins initial-value problem).
+angular velocity in the earth frame]; the force is in the earth frame, the moment about G along
+the earth axes. The database's matrices are moved from its ``rotation_center`` to G (T^T M T).
+Velocities before t = 0 are zero (the Cummins initial-value problem).
 
-Forward speed (``speed_terms = "stf"``, the default when the sea's frame speed U is not zero):
-STF's strip-theory speed dependence (Salvesen, Tuck & Faltinsen 1970, without transom terms; as
-mjship.strip.strip3d builds it) written on the zero-speed kernel K0 of the database's zero-speed
-data. With the section motion of STF (STF_L below), T(U) = T0 + (iU/w)(L^T T0 - T0 L) +
-(U/w)^2 L^T T0 L for T = w^2 A + i w B (exp(-i w t), iU/w <-> U int dt), which in the time domain
-is exactly
+Forward speed: with ``speed_terms = "stf"`` (the default; used when the speed is not zero) the
+strip-theory speed terms of Salvesen, Tuck & Faltinsen 1970 act on the zero-speed kernel K0 in
+the relative-velocity form of Fossen 2005, r = nu + U L eta (L = ``STF_L``):
 
     F = -A_inf nu_dot - int K0 r + U L^T int K0 (int r) + U (L^T A_inf - A_inf L) nu
-        + U^2 L^T A_inf L eta,          r = nu + U L eta (relative velocity),
+        + U^2 L^T A_inf L eta
 
-(the relative-velocity form of Fossen 2005, Int. J. Bifurcation Chaos 15(9), with STF's force
-levers). The state-space model takes r as input; int K0 (int r) = C A^-1 x exactly, because the
-fit has H(0) = 0 (zero speed), so no extra state is needed. It reproduces STF's A(w_e, U),
-B(w_e, U), including the U^2/w^2 terms that have no decaying kernel of their own
-(tests/test_timedomain_speed.py). ``speed_terms = "database"`` instead identifies B_inf, C_U and
-a kernel from the speed database itself (mjship.radiation; only for bounded speed terms).
-
-Parameters: ``hydrodb`` (path, relative to the scenario file), ``form``, ``tol`` (state-space fit
-tolerance, default 0.005 of max |H_ij|), ``dofs`` (DOF names to include, default all six),
-``t_max`` [s] (truncation of K, default automatic), ``speed`` (m/s, for a multi-speed database;
-default the sea's frame speed), ``heading_deg`` (which heading's radiation coefficients to use
-at speed, default 180), ``a_inf`` ("fit" default: Ogilvie's least-squares A_inf, for which the
-rebuilt A(omega) is closest to the database, so the time domain reproduces the database's
-frequency response best; "database": its own omega = inf value; see
-mjship.radiation.radiation_model).
+``speed_terms = "database"`` identifies B_inf, C_U and a kernel from a speed database instead.
+The derivation, the discrete time stepping and its consistency with MuJoCo's semi-implicit
+Euler are in docs/theory/plugin_radiation.md.
 """
 from __future__ import annotations
 
@@ -58,7 +33,7 @@ import numpy as np
 from mjship import radiation as rad
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
-from mjship.sim.plugin import Plugin
+from mjship.sim.plugin import Parameter, Plugin
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
 from mjship.sim.params import Params
 
@@ -73,6 +48,8 @@ STF_L = np.zeros((6, 6))
 STF_L[1, 5] = -1.0
 STF_L[2, 4] = 1.0
 
+_UNITS = ("N", "N", "N", "N m", "N m", "N m")  # force, moment per DOF_NAMES entry
+
 
 def _mtime(path):
     import os
@@ -83,13 +60,28 @@ def _mtime(path):
 
 
 class Radiation(Plugin):
+    """A_inf in the mass matrix, plus the memory and speed terms of the Cummins equation."""
+
     name = "radiation"
+    output_units = {f"memory_{d}": u for d, u in zip(DOF_NAMES, _UNITS)}
+    parameters = (
+        Parameter("hydrodb", "", "required", "HydroDB file, relative to the scenario file"),
+        Parameter("form", "", '"statespace"', 'memory term: "statespace" or "convolution"'),
+        Parameter("tol", "1", "0.005", "state-space fit tolerance, fraction of max |H_ij|"),
+        Parameter("dofs", "", "all six", "DOF names kept in the radiation model"),
+        Parameter("t_max", "s", "automatic", "truncation of K(t)"),
+        Parameter("speed", "m/s", "the scenario's speed, else the sea's frame_speed, else 0",
+                  "forward speed U"),
+        Parameter("heading_deg", "deg", "180",
+                  "heading whose radiation coefficients are used at speed"),
+        Parameter("a_inf", "", '"fit"',
+                  'A_inf: "fit" (Ogilvie least squares) or "database" (its omega = inf value)'),
+        Parameter("speed_terms", "", '"stf"', 'forward-speed terms: "stf" or "database"'),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario,
-                   {"hydrodb", "form", "tol", "dofs", "t_max", "speed", "heading_deg", "a_inf",
-                    "speed_terms"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         self.form = p.params.get("form", "statespace")
         if self.form not in ("statespace", "convolution"):
             raise InputError("must be 'statespace' or 'convolution'", file=p.file,
@@ -145,7 +137,7 @@ class Radiation(Plugin):
         if key[0] is not None:
             _CACHE[key] = (self.model, self.ss)
         if self.stf:
-            # STF speed terms on the zero-speed kernel (derivation in the module docstring)
+            # STF speed terms on the zero-speed kernel (docs/theory/plugin_radiation.md)
             U, L, A0 = self.U, STF_L, self.A_inf
             self.B_inf = -U * (L.T @ A0 - A0 @ L)
             self.C_U = -U * U * (L.T @ A0 @ L)
@@ -156,6 +148,7 @@ class Radiation(Plugin):
         self._nu0 = np.zeros(6)
 
     def added_mass(self):
+        """A_inf about G [kg, kg m, kg m^2]."""
         return self.A_inf
 
     def _nu(self, state, nu=None):
@@ -167,6 +160,7 @@ class Radiation(Plugin):
         return out
 
     def setup(self, ctx):
+        """Check dt against the model and discretise it (state space) or sample K (convolution)."""
         dt = float(ctx.dt)
         self.dt = dt
         if self.form == "statespace":
@@ -206,9 +200,11 @@ class Radiation(Plugin):
             self.n_states = 6 * (n + 1)
 
     def initial_state(self):
+        """Zeros: the hull was at rest before t = 0."""
         return np.zeros(self.n_states)
 
     def force(self, t, state, x):
+        """-(memory + B_inf nu + C_U eta) from the state (or history) at t_n."""
         nu = self._nu(state)
         self._nu0[:] = nu
         if self.form == "statespace":
@@ -230,6 +226,7 @@ class Radiation(Plugin):
         return -f
 
     def advance(self, dt, t, state, x):
+        """Exact first-order-hold step of the state space, or shift the velocity history."""
         nu1 = self._nu(state, state.nu_next)
         if self.form == "statespace":
             if self.stf:  # input r = nu + U L eta, eta_{n+1} = eta_n + dt nu_{n+1} (Euler)
@@ -247,6 +244,7 @@ class Radiation(Plugin):
         return out
 
     def outputs(self):
+        """``memory_<DOF>``: the memory part of the force of the last step [N, N m]."""
         return {f"memory_{d}": float(-v) for d, v in zip(DOF_NAMES, self._mu)}
 
 
