@@ -1,4 +1,4 @@
-"""Flooding checks for ``mjship validate`` (issue 7): closed forms (Torricelli, Boyle, IMO
+"""Flooding checks for ``mjship validate``: closed forms (Torricelli, Boyle, IMO
 MSC.362(92) cross-flooding, sloshing frequency), volume conservation, residual GZ against the
 simulated static heel, and the DYNING pontoon against Table 6.2 of Vredeveldt & Journee (1993).
 """
@@ -21,8 +21,12 @@ def _fixed_tanks():
 
 
 @check("flooding_torricelli", reference="Torricelli closed form t = 2A(sqrt h0 - sqrt h)/(F a "
-       "sqrt 2g)", issue=7)
+       "sqrt 2g)")
 def torricelli(outdir):
+    """Time for a 1 m^2 tank to fill through a 20 mm side hole (K = 1.78) from empty until the
+    head is 0.1 mm, against Torricelli's quasi-steady closed form to the same head. Both rest on
+    the same orifice law, so the 1 % tolerance is for the numerics alone: RK4 with 2000 steps and
+    the hole's head resolved in 10 strips."""
     from mjship.flooding.compartments import Compartment
     from mjship.flooding.model import FloodingModel, run_fixed
     from mjship.flooding.openings import SEA, Opening
@@ -48,8 +52,12 @@ def torricelli(outdir):
                        f"{T:.1f} s)")
 
 
-@check("flooding_boyle", reference="Boyle's law P V = const with P = P_atm + rho g h", issue=7)
+@check("flooding_boyle", reference="Boyle's law P V = const with P = P_atm + rho g h")
 def boyle(outdir):
+    """Water volume admitted into a sealed 3 m high tank whose bottom hole lies 2 m below the
+    sea, against Boyle's law for the trapped air (isothermal) balanced by the hydrostatic head.
+    The final state is an equilibrium the model must reach exactly; 1 % allows for the 30 s run
+    not having settled completely."""
     from mjship.conventions import P_ATM
     from mjship.flooding.compartments import Compartment
     from mjship.flooding.model import FloodingModel, run_fixed
@@ -72,9 +80,12 @@ def boyle(outdir):
                        f"mjship {X[-1, 0]:.5f} m^3 vs Boyle {v_ref:.5f} m^3")
 
 
-@check("flooding_cross_imo", reference="IMO MSC.362(92) annex 2.1: T_f = 2W/(S F sqrt(2 g h0))",
-       issue=7)
+@check("flooding_cross_imo", reference="IMO MSC.362(92) annex 2.1: T_f = 2W/(S F sqrt(2 g h0))")
 def cross_imo(outdir):
+    """Time for two 1 m^2 tanks with 1 m head difference to equalise through a 0.01 m^2 duct
+    (K = 0.5), against the IMO MSC.362(92) cross-flooding formula. The formula is an engineering
+    estimate (quasi-steady flow, one head for the whole opening), and the simulated time is to a
+    head of 1e-4 h0 rather than zero: 10 %."""
     from mjship.flooding.model import FloodingModel, run_fixed
     from mjship.flooding.openings import Opening
 
@@ -94,9 +105,12 @@ def cross_imo(outdir):
                        dev < 0.10, f"mjship {t_eq:.1f} s (head 1e-4 h0) vs IMO T_f {Tf:.1f} s")
 
 
-@check("flooding_sloshing_frequency", reference="Trincas / Abramson: w^2 = (pi g/b) tanh(pi h/b)",
-       issue=7)
+@check("flooding_sloshing_frequency", reference="Trincas / Abramson: w^2 = (pi g/b) tanh(pi h/b)")
 def sloshing(outdir):
+    """Free-oscillation frequency of the floodwater pendulum in a 0.4 m wide tank at three
+    fillings (upright and at 0.15 rad heel), measured from a 6 s MuJoCo run, against the linear
+    sloshing frequency w^2 = (pi g / b) tanh(pi h / b). The pendulum is built to that frequency;
+    2 % allows for the frequency measurement from a few periods and the 0.03 rad amplitude."""
     import mujoco
 
     from mjship.conventions import quat_from_euler, rotation_matrix
@@ -136,8 +150,12 @@ def sloshing(outdir):
 
 
 @check("flooding_pontoon_table_6_2", reference="Vredeveldt & Journee 1993, Table 6.2 (measured M, "
-       "DYNING C)", issue=7, slow=True)
+       "DYNING C)", slow=True)
 def pontoon(outdir):
+    """Maximum heel of the DYNING pontoon after sudden water ingress (run 53), against the
+    measured value of Vredeveldt & Journee (1993), Table 6.2, with the other variations and the
+    DYNING results in the table. 25 %: DYNING itself is up to 34 % off the measured maximum heels, and the
+    tank and orifice positions are assumed (assets/ships/dyning_pontoon_damaged.toml)."""
     from mjship.cases.flooding_pontoon import run_scenario, table_6_2
 
     rows, cache = table_6_2()

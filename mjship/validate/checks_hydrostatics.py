@@ -1,4 +1,4 @@
-"""Hydrostatics checks for ``mjship validate`` (issue 2): the box barge against its closed forms
+"""Hydrostatics checks for ``mjship validate``: the box barge against its closed forms
 and an independent 2-D slicing, the Wigley hull's block coefficient under refinement, the
 equilibrium draft, and the restoring matrix against Capytaine."""
 from __future__ import annotations
@@ -18,9 +18,27 @@ WIGLEY = dict(L=100.0, B=10.0, T=6.25, D=10.0)
 
 
 def polygon_below(poly, n, c):
-    """Area and centroid of the part of a convex polygon (k, 2) where p . n < c (one
-    Sutherland-Hodgman pass, shoelace formulas): an independent 2-D reference for the mesh
-    clipping."""
+    """Area and centroid of the part of a convex polygon where p . n < c.
+
+    One Sutherland-Hodgman pass and the shoelace formulas: an independent 2-D reference for the
+    mesh clipping.
+
+    Parameters
+    ----------
+    poly : ndarray (k, 2)
+        Vertices in order [m].
+    n : ndarray (2,)
+        Unit normal of the cutting line.
+    c : float
+        Offset of the cutting line along ``n`` [m].
+
+    Returns
+    -------
+    area : float
+        Area of the kept part [m^2].
+    centroid : ndarray (2,)
+        Its centroid [m].
+    """
     dist = poly @ n - c
     out = []
     k = len(poly)
@@ -39,10 +57,23 @@ def polygon_below(poly, n, c):
 
 
 def box_gz_slicing(B, D, T, KG, phi):
-    """Independent GZ of a box barge (a prism, so no trim): the rectangular section clipped by
-    the heeled waterline (Sutherland-Hodgman on 4 vertices, shoelace area and centroid), the
-    waterline offset found by Brent's method so the section area stays B T. GZ is the earth-
-    horizontal distance from B to G, positive righting; phi > 0 lifts port."""
+    """Independent GZ of a box barge (a prism, so no trim) by 2-D slicing.
+
+    The rectangular section is clipped by the heeled waterline (:func:`polygon_below`), the
+    waterline offset found by Brent's method so that the section area stays B T.
+
+    Parameters
+    ----------
+    B, D, T, KG : float
+        Beam, depth, draught and height of G above the keel [m].
+    phi : float
+        Heel [rad], positive lifting port.
+
+    Returns
+    -------
+    float
+        GZ [m]: the earth-horizontal distance from B to G, positive righting.
+    """
     poly = np.array([[-B / 2, 0.0], [B / 2, 0.0], [B / 2, D], [-B / 2, D]])
     n = np.array([np.sin(phi), np.cos(phi)])            # earth up in hull (y, z) coordinates
 
@@ -78,8 +109,11 @@ def _plot(path, series, xlabel, ylabel, title, logy=False):
 
 
 @check("hydrostatics_box_barge", reference="closed form: V = L B T, KB = T/2, BM = B^2/(12T), "
-       "BM_L = L^2/(12T)", issue=2)
+       "BM_L = L^2/(12T)")
 def box_barge(outdir):
+    """Volume, KB, BM_T, BM_L, GM_T, GM_L and waterplane area of the 100 x 16 x 10 m box mesh
+    at 6 m draught against the closed forms. A plane cut of a planar mesh is exact, so the
+    tolerance (1e-9 relative) is rounding only."""
     L, B, D, T, KG = (BOX[k] for k in ("L", "B", "D", "T", "KG"))
     r = hs.hydrostatics(hulls.box(L, B, D, n_x=5, n_y=2, n_z=3), T, kg=KG)
     exact = {"volume": L * B * T, "kb": T / 2, "bm_t": B ** 2 / (12 * T),
@@ -94,8 +128,12 @@ def box_barge(outdir):
 
 
 @check("hydrostatics_box_gz", reference="wall-sided formula GZ = sin(phi)(GM + BM/2 tan^2 phi); "
-       "2-D slicing of the box section beyond deck-edge immersion", issue=2)
+       "2-D slicing of the box section beyond deck-edge immersion")
 def box_gz(outdir):
+    """GZ of the box barge from 0 to 90 deg heel (free sinkage and trim) against the wall-sided
+    formula up to deck-edge immersion or bilge emergence, and against an independent 2-D slicing
+    over the whole range. Both references are exact for a prism, so 1e-6 m allows only for
+    rounding and the equilibrium solver's tolerance."""
     L, B, D, T, KG = (BOX[k] for k in ("L", "B", "D", "T", "KG"))
     heels = np.radians(np.arange(0.0, 90.1, 1.0))
     c = hs.gz_curve(hulls.box(L, B, D), RHO_SEA * L * B * T, [0.0, 0.0, KG], heels)
@@ -122,8 +160,11 @@ def box_gz(outdir):
                         f"max |dGZ| = {dev_sl:.2e} m over 0-90 deg")]
 
 
-@check("hydrostatics_wigley_cb", reference="Wigley hull, analytic Cb = 4/9", issue=2)
+@check("hydrostatics_wigley_cb", reference="Wigley hull, analytic Cb = 4/9")
 def wigley_cb(outdir):
+    """Block coefficient of Wigley meshes of 4 to 32 segments against the analytic 4/9. The
+    piecewise-linear surface under-estimates the volume to second order: the finest mesh must be
+    within 1e-3 and the observed order above 1.8."""
     L, B, T, D = (WIGLEY[k] for k in ("L", "B", "T", "D"))
     ns = np.array([4, 8, 16, 32])
     errs = []
@@ -145,8 +186,11 @@ def wigley_cb(outdir):
 
 
 @check("hydrostatics_equilibrium_draft", reference="Wigley hull at its analytic displacement "
-       "rho (4/9) L B T: design draft", issue=2)
+       "rho (4/9) L B T: design draft")
 def equilibrium_draft(outdir):
+    """Equilibrium draught of the Wigley mesh for its own displacement at T (solver accuracy,
+    1e-9 m) and for the analytic displacement rho (4/9) L B T (1e-3 m: the 161 x 40 mesh's
+    volume deficit under the curved surface makes it float deeper; measured 0.8 mm)."""
     L, B, T, D = (WIGLEY[k] for k in ("L", "B", "T", "D"))
     m = hulls.wigley(L, B, T, D, n_x=161, n_z=40, n_above=1)
     exact = hs.equilibrium(m, hs.hydrostatics(m, T).displacement, None).draft
@@ -160,8 +204,11 @@ def equilibrium_draft(outdir):
 
 
 @check("hydrostatics_stiffness_capytaine", reference="Capytaine 3.0 compute_hydrostatic_stiffness "
-       "(box, Richardson-extrapolated over two resolutions)", issue=2, slow=True)
+       "(box, Richardson-extrapolated over two resolutions)", slow=True)
 def stiffness_capytaine(outdir):
+    """6x6 hydrostatic stiffness of a 20 x 6 x 4 m box with LCG 0.7 m against Capytaine's,
+    Richardson-extrapolated over two resolutions. The box waterplane is integrated exactly by
+    mjship and to second order by Capytaine; after extrapolation 1e-6 of max |C| remains."""
     import capytaine as cpt
     L, B, D, T = 20.0, 6.0, 4.0, 1.5
     cog = np.array([0.7, 0.0, 0.5 + T])

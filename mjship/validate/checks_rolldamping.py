@@ -1,4 +1,4 @@
-"""Roll-damping checks (issue 6): Ikeda's components against the published simple formula of
+"""Roll-damping checks: Ikeda's components against the published simple formula of
 Kawahara, Maekawa & Ikeda (2009/2012) at its standard example, decay analysis against a
 synthetic decay, and frequency- vs time-domain roll with the nonlinear damping plugin."""
 from __future__ import annotations
@@ -31,8 +31,14 @@ def _example():
     return ik, hull, L, B, D, cb, cm, omega
 
 
-@check("rolldamping_ikeda_vs_simple_formula", reference=REF, issue=6)
+@check("rolldamping_ikeda_vs_simple_formula", reference=REF)
 def ikeda_vs_simple_formula(outdir):
+    """Ikeda's friction, bilge-keel and viscous-total roll damping of mjship's component method
+    on a Lewis-form ship (L/B 6, B/d 4, C_B 0.65) at the standard example of Kawahara, Maekawa &
+    Ikeda (2012), against their simple formula. The formula is a regression of Ikeda's method
+    over a hull series, so 10 % per component and 5 % on the viscous total; the eddy part depends
+    on the series' unpublished sections and must only lie inside the bracket of three waterline
+    shapes."""
     from mjship.rolldamping.simplified import simple_formula
     ik, hull, L, B, D, cb, cm, omega = _example()
     phi = np.radians(10.0)
@@ -65,8 +71,12 @@ def ikeda_vs_simple_formula(outdir):
     return out
 
 
-@check("rolldamping_decay_recovery", reference="synthetic decay, scipy DOP853 rtol 1e-11", issue=6)
+@check("rolldamping_decay_recovery", reference="synthetic decay, scipy DOP853 rtol 1e-11")
 def decay_recovery(outdir):
+    """Linear and quadratic damping coefficients recovered by the decay analysis (equation fit
+    and extinction curve) from a synthetic decay with known b1, b2, integrated with DOP853 at
+    rtol 1e-11. The record is exact, so the 2 % tolerance is the bias of the fitting methods
+    (averaging over half cycles, numerical derivatives)."""
     from mjship.rolldamping.decay import analyse, synthetic_decay
     b1, b2, w0 = 0.02, 0.15, 0.6
     t, phi = synthetic_decay(b1, b2, w0, np.radians(20.0), 400.0)
@@ -80,8 +90,12 @@ def decay_recovery(outdir):
     return out
 
 
-@check("rolldamping_frequency_vs_time_domain", reference="harmonic balance vs MuJoCo run", issue=6, slow=True)
+@check("rolldamping_frequency_vs_time_domain", reference="harmonic balance vs MuJoCo run", slow=True)
 def frequency_vs_time(outdir):
+    """Steady roll amplitude of a box barge with linear plus quadratic damping near resonance
+    (0.95 and 1.0 omega_n): harmonic balance in the frequency domain against a MuJoCo run with
+    the nonlinear damping plugin. Harmonic balance keeps only the first harmonic of the quadratic
+    damping moment; that and the run's settling are allowed 3 %."""
     from mjship.cases import harmonic_roll as H
 
     ship, C, wn = H.roll_model()
@@ -96,12 +110,14 @@ def frequency_vs_time(outdir):
     return out
 
 
-@check("rolldamping_frigate_pair", reference="Lin & Kuang 2008 (seed 000) Figs 4-5 claims", issue=6, slow=True)
+@check("rolldamping_frigate_pair", reference="Lin & Kuang 2008 (J Mar Sci Technol 13:127-137), Figs 4-5 claims", slow=True)
 def frigate_pair(outdir):
     """Beam-sea roll of the tumblehome and flared frigates near resonance, with and without
     bilge-keel damping (Ikeda's components in the time domain). Claims of the paper: the
     tumblehome rolls more than the flared hull near resonance ("nearly double" at the peak),
-    and keel damping lowers roll by a clear margin ("about one third larger without")."""
+    and keel damping lowers roll by a clear margin ("about one third larger without"). The
+    paper gives curves, not tables, so the checks are the claims: tumblehome / flared above 1,
+    without / with keels at least 1.15."""
     from pathlib import Path
     from mjship.cases import frigates as F
     outdir = Path(outdir)

@@ -1,4 +1,4 @@
-"""Checks of the 2-D section solvers (issue 4): semicircle against Ursell's multipole solution,
+"""Checks of the 2-D section solvers: semicircle against Ursell's multipole solution,
 close-fit against Lewis-form multipoles, energy flux / Haskind-Newman, twin circles."""
 from __future__ import annotations
 
@@ -12,8 +12,12 @@ RHO, G = 1025.0, 9.81
 
 
 @check("sections_semicircle_ursell", reference="Ursell 1949 multipole solution (mjship.strip.multipole, "
-       "converged series) for the semicircle", issue=4)
+       "converged series) for the semicircle")
 def semicircle_ursell(outdir):
+    """Sway and heave added mass and damping of a semicircle from the close-fit (Frank) source
+    method with 64 panels, against Ursell's converged multipole series, over omega^2 R / g =
+    0.05-1.5. A polygonal contour of 64 panels misses the circle's area and the source strength
+    varies across a panel: 1 %. The multipole A33_inf against the exact rho pi R^2 / 2 to 1e-3."""
     from mjship.strip.section import semicircle_contour, solve_section
     xi = np.linspace(0.05, 1.5, 30)
     om = np.sqrt(xi * G)
@@ -62,9 +66,12 @@ def semicircle_ursell(outdir):
     return out
 
 
-@check("sections_lewis_vs_closefit", reference="Ursell-Tasai multipoles on Lewis forms vs Frank close-fit",
-       issue=4)
+@check("sections_lewis_vs_closefit", reference="Ursell-Tasai multipoles on Lewis forms vs Frank close-fit")
 def lewis_vs_closefit(outdir):
+    """Sway, heave and roll added mass and damping of three Lewis forms from the close-fit
+    method (128 panels) against Ursell-Tasai multipoles on the exact mapping. Two independent
+    solutions of the same potential problem; 1.5 % is the panel discretisation, roll (a moment
+    of the pressure) converging slowest, as 1/n."""
     from mjship.strip.lewis import lewis_coefficients, lewis_contour
     from mjship.strip.multipole import solve_lewis
     from mjship.strip.section import solve_section
@@ -90,8 +97,12 @@ def lewis_vs_closefit(outdir):
 
 
 @check("sections_energy_haskind", reference="energy flux of the radiated waves; 2-D Haskind-Newman "
-       "B_jj = omega/(2 rho g^2) sum |X_j|^2 (Newman 1962)", issue=4)
+       "B_jj = omega/(2 rho g^2) sum |X_j|^2 (Newman 1962)")
 def energy_haskind(outdir):
+    """Internal consistency of one close-fit solution (Lewis form B 6, T 3 m, sigma 0.8): the
+    radiation damping against the energy flux of the far-field waves and against the 2-D
+    Haskind-Newman relation with the exciting forces (Newman 1962), and the symmetry of A and B.
+    These are identities of the exact solution; 1 % (0.5 % for symmetry) is the discretisation."""
     from mjship.strip.lewis import lewis_contour
     from mjship.strip.section import solve_section
     y, z = lewis_contour(6.0, 3.0, 0.8, n=401, closed=True)
@@ -113,9 +124,11 @@ def energy_haskind(outdir):
     return out
 
 
-@check("sections_twin_circles", reference="single semicircle (gap -> inf); Lee 1976 eq. 21 trapped waves",
-       issue=4)
+@check("sections_twin_circles", reference="single semicircle (gap -> inf); Lee 1976 eq. 21 trapped waves")
 def twin_circles(outdir):
+    """Twin semicircles: heave A_inf of the pair at half-spacing 20 R against twice the single
+    hull (interaction decays with the gap, 0.5 %), and the sway added-mass jump at b/R = 1.5
+    against Lee's (1976) trapped-wave frequency, eq. 21, which neglects the hull shape: 10 %."""
     from mjship.strip.section import semicircle_contour, solve_section
     om = np.array([np.sqrt(0.5 * G)])
     single = solve_section([semicircle_contour(1.0, 200)], om, n_panels=64)

@@ -1,6 +1,7 @@
-"""Checks of the Cummins time domain (issue 5): radiation memory consistency, the state-space fit,
+"""Checks of the Cummins time domain: radiation memory consistency, the state-space fit,
 time-domain RAOs against the frequency domain, irregular-sea statistics, body-nonlinear
-excitation. Databases: the Capytaine 3.0 databases in assets/hydrodb/capytaine (see make_capytaine_dbs.py there).
+excitation. Databases: the Capytaine 3.0 databases in assets/hydrodb/capytaine (made by
+assets/hydrodb/capytaine/make_capytaine_dbs.py).
 
 The frequency-domain side is mjship.frequency.solve_rao with the same M, A, B, C, F (and the same
 extra linear roll damping, DYNING's kappa = 0.05), so the comparison isolates the time-domain
@@ -19,7 +20,7 @@ from mjship.validate.registry import CheckResult, check
 DATA = asset_root() / "hydrodb" / "capytaine"
 PONTOON_DB = DATA / "pontoon_capytaine.nc"
 WIGLEY_DB = DATA / "wigley_capytaine.nc"
-KAPPA = 0.05  # DYNING's linear roll damping coefficient (reference/dyning_pontoon.md)
+KAPPA = 0.05  # DYNING's linear roll damping coefficient (assets/reference/dyning_pontoon.md)
 
 
 @functools.lru_cache(maxsize=None)
@@ -75,9 +76,13 @@ def _wigley():
     return ds, C, ship, Bx
 
 
-@check("radiation_ogilvie_consistency", reference="Ogilvie (1964) relations (seed 002 sec. 3.2); "
-       "Capytaine 3.0 pontoon and Wigley databases", issue=5)
+@check("radiation_ogilvie_consistency", reference="Ogilvie (1964) relations (Vredeveldt & Journee 1993, sec. 3.2); "
+       "Capytaine 3.0 pontoon and Wigley databases")
 def ogilvie_consistency(outdir):
+    """Added mass rebuilt from the retardation function, A(w) = A_inf - (1/w) int K(t) sin(w t)
+    dt, against the database's A(w), for the pontoon and the Wigley hull. Ogilvie's relations are
+    exact; 2 % of max |A| is what the coarse Capytaine databases' truncated frequency range and
+    the finite t_max of K(t) leave."""
     out = []
     for label, path, names in (("pontoon", PONTOON_DB, ("Surge", "Sway", "Heave", "Roll",
                                                          "Pitch", "Yaw")),
@@ -98,8 +103,12 @@ def ogilvie_consistency(outdir):
 
 
 @check("radiation_state_space_fit", reference="vector fitting (Gustavsen & Semlyen 1999), "
-       "Perez & Fossen (2008) properties; pontoon Capytaine database", issue=5)
+       "Perez & Fossen (2008) properties; pontoon Capytaine database")
 def state_space_fit(outdir):
+    """Vector-fitted state-space radiation model of the pontoon: its fit error against H(i w) of
+    K(t) (the fit's own 0.5 % target, with stable poles and passivity), and its B, A and impulse
+    response against the database and K(t); the tolerances add the database's transform
+    consistency to the fit error, as each summary says."""
     from mjship import radiation as rad
     m = _model(PONTOON_DB)
     ss = rad.fit_state_space(m)
@@ -178,9 +187,13 @@ def _rao_results(label, res, dofs):
     return out
 
 
-@check("timedomain_rao_pontoon", reference="DYNING Table 6.1 procedure (seed 002 ch. 6): "
-       "regular-wave runs vs frequency-domain RAOs, pontoon beam seas", issue=5, slow=True)
+@check("timedomain_rao_pontoon", reference="DYNING Table 6.1 procedure (Vredeveldt & Journee 1993, ch. 6): "
+       "regular-wave runs vs frequency-domain RAOs, pontoon beam seas", slow=True)
 def rao_pontoon(outdir):
+    """Sway and roll RAOs of the pontoon in beam seas from regular-wave time-domain runs (state
+    space and direct convolution) against the frequency-domain RAOs of the same M, A, B, C, F.
+    The same linear model on both sides: mean deviation 1 %, largest 3 %, for the radiation fit
+    (~1-2 % in A) and the amplitude extraction from five periods."""
     out = []
     for form in ("statespace", "convolution"):
         res = _rao_runs(_pontoon(), PONTOON_DB, np.pi / 2, None,
@@ -190,9 +203,12 @@ def rao_pontoon(outdir):
 
 
 @check("timedomain_rao_wigley", reference="time-domain vs frequency-domain RAOs, Wigley hull "
-       "head seas, zero speed (Capytaine database; Fn 0.2 not done, see radiation.py)", issue=5,
+       "head seas, zero speed (Capytaine database; Fn 0.2 in timedomain_rao_wigley_speed)",
        slow=True)
 def rao_wigley(outdir):
+    """Heave and pitch RAOs of the Wigley hull in head seas at zero speed, time domain against
+    frequency domain with the same coefficients (surge held in both); tolerances as
+    :func:`rao_pontoon`."""
     setup = _wigley()
     lock = np.zeros(6)
     lock[0] = 1e12  # surge held in the frequency domain, as in the time domain (no surge force)
@@ -202,11 +218,13 @@ def rao_wigley(outdir):
 
 
 @check("timedomain_irregular_3h", reference="spectral prediction sigma^2 = sum |RAO|^2 a^2 / 2 "
-       "over the run's own components (Lewis's superposition, seed 003)", issue=5, slow=True)
+       "over the run's own components (Lewis's superposition; Davidson Laboratory TM-136, 1963)",
+       slow=True)
 def irregular_3h(outdir):
     """Beam seas for heave and roll, bow-quartering seas (135 deg) for pitch: at 135 deg the
     pontoon's roll is a fraction of a degree, below the second-order yaw-pitch coupling that a
-    linear model lacks (a moment applied about earth axes to a body yawing +-6 deg)."""
+    linear model lacks (a moment applied about earth axes to a body yawing +-6 deg). 5 %:
+    the sampling error of a standard deviation from one 3-hour record."""
     beam, _ = irregular_run(duration=10800.0, heading_deg=90.0, dofs=((2, "heave"), (3, "roll")))
     bow, _ = irregular_run(duration=10800.0, heading_deg=135.0, dofs=((4, "pitch"),))
     return beam + bow
@@ -214,10 +232,37 @@ def irregular_3h(outdir):
 
 def irregular_run(duration=10800.0, n_components=100, form="statespace", dt=0.02, hs=0.3,
                   tp=3.5, heading_deg=135.0, dofs=((2, "heave"), (3, "roll"), (4, "pitch"))):
-    """3-hour JONSWAP run of the pontoon (6 DOF, linear excitation): standard deviations of
-    heave, roll and pitch against sum |RAO(omega_c)|^2 a_c^2 / 2 of the same components
-    (frequency-domain RAO of the database linearly interpolated to the component frequencies,
-    the same interpolation the excitation plugin uses). Returns (results, simulation)."""
+    """JONSWAP run of the pontoon (6 DOF, linear excitation) against the spectral prediction.
+
+    Standard deviations of the motions against sum |RAO(omega_c)|^2 a_c^2 / 2 over the run's
+    own components (frequency-domain RAO of the database linearly interpolated to the component
+    frequencies, the same interpolation the excitation plugin uses). Soft horizontal springs
+    keep the pontoon from wandering in yaw.
+
+    Parameters
+    ----------
+    duration : float
+        Run length [s].
+    n_components : int
+        Wave components.
+    form : str
+        Radiation form, ``"statespace"`` or ``"convolution"``.
+    dt : float
+        Time step [s].
+    hs, tp : float
+        Significant wave height [m] and peak period [s].
+    heading_deg : float
+        Wave direction [deg], 90 = beam seas.
+    dofs : tuple of (int, str)
+        DOF indices (0-5) and names compared.
+
+    Returns
+    -------
+    results : list of CheckResult
+        One per DOF, tolerance 5 %.
+    simulation : Simulation
+        The run.
+    """
     from mjship.cases import timedomain as td
     from mjship.sim.scenario import Scenario
     from mjship.sim.simulation import simulate
@@ -264,10 +309,16 @@ def irregular_run(duration=10800.0, n_components=100, form="statespace", dt=0.02
     return out, sim
 
 
-@check("timedomain_froude_krylov", reference="Trincas (seed 004) / Lin & Kuang (seed 000): "
-       "pressure on the instantaneous wetted hull; Maruo (1960) drift direction", issue=5,
+@check("timedomain_froude_krylov", reference="Trincas / Lin & Kuang 2008: "
+       "pressure on the instantaneous wetted hull; Maruo (1960) drift direction",
        slow=True)
 def froude_krylov(outdir):
+    """Body-nonlinear Froude-Krylov excitation (incident pressure on the instantaneous wetted
+    hull) of the pontoon in beam seas. In small waves (a = 5 mm) it must reproduce the linear
+    excitation's sway and heave to 2 %, the difference of integrating the pressure on the
+    9 x 3 x 8 box mesh instead of Capytaine's. In steep waves the mean sway drift must be
+    down-wave and grow as a^2 (Maruo 1960): ratio 4 for twice the amplitude, within 35 % for
+    the higher-order terms and the drift's measurement over a finite run."""
     from mjship import postpro
     from mjship.cases import timedomain as td
     setup = td.pontoon_fk_case()   # the same runs as tests/test_timedomain_froude_krylov.py
@@ -292,8 +343,12 @@ def froude_krylov(outdir):
 
 @check("timedomain_rao_wigley_speed", reference="STF (1970) strip theory at speed "
        "(mjship.strip.strip3d, frequency domain) vs the time domain with STF's speed terms on "
-       "the zero-speed kernel; Wigley head seas Fn 0 and 0.2", issue=5, slow=True)
+       "the zero-speed kernel; Wigley head seas Fn 0 and 0.2", slow=True)
 def rao_wigley_speed(outdir):
+    """Heave and pitch RAOs of a 10 m Wigley hull in head seas at Fn 0 and 0.2 against the
+    encounter frequency: STF strip theory in the frequency domain against the time domain with
+    STF's speed terms on the zero-speed kernel. Same linear model: tolerances as
+    :func:`rao_pontoon`."""
     import tempfile
 
     from mjship import postpro

@@ -1,4 +1,4 @@
-"""Checks of the sea-state module (issue 3): spectra, dispersion, kinematics, encounter
+"""Checks of the sea-state module: spectra, dispersion, kinematics, encounter
 transform, generated records and extreme-value statistics against closed forms and Monte Carlo."""
 from __future__ import annotations
 
@@ -19,8 +19,11 @@ def _plt():
 
 
 @check("waves_spectra_m0", reference="m0 = Hs^2/16 (definition of Hs); JONSWAP(gamma=1) = "
-       "Pierson-Moskowitz; Lee 1976 eq 16 constants", issue=3)
+       "Pierson-Moskowitz; Lee 1976 eq 16 constants")
 def spectra_m0(outdir):
+    """Zeroth moment of four spectra (PM, Bretschneider, JONSWAP gamma 3.3 and 7) integrated on
+    a fine grid against Hs^2 / 16 (0.5 %, the accuracy of the closed-form JONSWAP normalisations
+    in use), and JONSWAP with gamma = 1 against Pierson-Moskowitz (identical formulas: 1e-12)."""
     from mjship.waves.spectra import Bretschneider, Jonswap, PiersonMoskowitz
     w = np.geomspace(0.02, 60.0, 400001)
     specs = [PiersonMoskowitz(hs=4.0), Bretschneider(4.0, 10.0), Jonswap(4.0, 10.0),
@@ -52,8 +55,11 @@ def spectra_m0(outdir):
 
 
 @check("waves_dispersion", reference="omega^2 = g k tanh(kh); deep-water k = omega^2/g; "
-       "shallow-water k = omega/sqrt(gh)", issue=3)
+       "shallow-water k = omega/sqrt(gh)")
 def dispersion(outdir):
+    """Wave numbers against the dispersion relation (residual to rounding, 1e-14), the deep-water
+    limit for kh >= 10 (the relation's own 2 exp(-2 kh) difference) and the shallow-water limit
+    at kh ~ 1e-3 (1e-6)."""
     from mjship.waves.dispersion import wavenumber
     w = np.geomspace(1e-3, 10, 2000)
     res = max(float(np.max(np.abs(w ** 2 - G * wavenumber(w, h) * np.tanh(wavenumber(w, h) * h)) / w ** 2))
@@ -71,8 +77,12 @@ def dispersion(outdir):
 
 
 @check("waves_free_surface_conditions", reference="linear free-surface conditions and Laplace "
-       "equation (4th-order finite differences of the velocity potential)", issue=3)
+       "equation (4th-order finite differences of the velocity potential)")
 def free_surface(outdir):
+    """The irregular short-crested sea's velocity potential in 25 m water against the Laplace
+    equation, the combined free-surface condition and the kinematic condition, by 4th-order
+    finite differences at random points. Tolerances are the finite-difference truncation and
+    rounding bounds (computed for Laplace, as the comments derive)."""
     from mjship.waves import sea_from_config
     sea = sea_from_config({"type": "irregular", "hs": 3.0, "tp": 8.0, "depth": 25.0,
                            "n_components": 60, "omega_max": 3.0, "spreading": "cos2s"})
@@ -107,8 +117,11 @@ def free_surface(outdir):
 
 
 @check("waves_encounter_variance", reference="energy conservation of the encounter transform "
-       "(Goodrich 1963 overlap in following seas)", issue=3)
+       "(Goodrich 1963 overlap in following seas)")
 def encounter_variance(outdir):
+    """Variance of the encounter spectrum of a JONSWAP sea at 9 m/s, headings 0-180 deg, deep
+    and 25 m water, against the variance of the sea: the transform conserves energy, including
+    the folded following-sea branches, to the integration's 1e-6."""
     from mjship.waves.encounter import encounter_spectrum, encounter_variance
     from mjship.waves.spectra import Jonswap
     spec = Jonswap(4.0, 9.0)
@@ -136,8 +149,11 @@ def encounter_variance(outdir):
 
 
 @check("waves_record_3h", reference="target JONSWAP spectrum; sampling error of a 3-hour "
-       "Gaussian record", issue=3)
+       "Gaussian record")
 def record_3h(outdir):
+    """Hs = 4 std(eta) of 3-hour records (400 components, long- and short-crested) against the
+    target 4 m; tolerance four standard deviations of the sampling error of a Gaussian record of
+    that length."""
     from scipy import signal
 
     from mjship.waves import sea_from_config
@@ -172,8 +188,13 @@ def record_3h(outdir):
 
 
 @check("waves_extremes_monte_carlo", reference="Ochi 1973 (Lee eq 20), Longuet-Higgins 1952 "
-       "(Trincas) against 400 simulated 3-hour Gaussian records", issue=3)
+       "(Trincas) against 400 simulated 3-hour Gaussian records")
 def extremes(outdir):
+    """Exceedance probabilities of Ochi's extreme values at three risk levels and the
+    Longuet-Higgins expected maximum, against the maxima of 400 simulated 3-hour records:
+    four binomial standard deviations plus 0.03 in probability, and four standard deviations of
+    the mean of 400 Gumbel maxima plus 1.5 %; the additions cover the asymptotic formulas' bias
+    at a finite number of cycles."""
     from mjship.waves import statistics as st
     from mjship.waves.components import synthesise_fft
     from mjship.waves.spectra import Jonswap
@@ -207,8 +228,11 @@ def extremes(outdir):
 
 @check("waves_groups_kimura", reference="Kimura 1980 Markov-chain run law (kappa from the "
        "spectrum, Battjes & van Vledder 1984) and the independent-wave law of Trincas, against "
-       "runs of zero-up-crossing heights in 30 simulated 3-hour JONSWAP records", issue=3)
+       "runs of zero-up-crossing heights in 30 simulated 3-hour JONSWAP records")
 def groups_kimura(outdir):
+    """Mean run length of heights above Hs and 1.2 Hs in 30 simulated 3-hour records against
+    Kimura's Markov-chain law and the independent-wave law: Kimura within 10 % (the Markov
+    approximation) and closer than the independent law."""
     from mjship.waves.components import synthesise_fft
     from mjship.waves.groups import correlation_parameter, mean_run_length
     from mjship.waves.spectra import Jonswap

@@ -1,9 +1,10 @@
 """Registry of comparative physics checks for ``mjship validate``.
 
 A check is a function returning a :class:`CheckResult` (or a list of them). Register it with
-``@check("name", reference="...", issue=N)`` in a module ``mjship/validate/checks_<topic>.py``;
-modules are discovered, so adding checks touches no shared file. A check may write PNG plots into
-``outdir`` and list them in ``plots``.
+``@check("name", reference="...")`` in a module ``mjship/validate/checks_<topic>.py``, the
+reference naming what mjship is compared with (a closed form, a paper by author and year, another
+code); modules are discovered, so adding checks touches no shared file. A check may write PNG
+plots into ``outdir`` and list them in ``plots``.
 """
 from __future__ import annotations
 
@@ -18,34 +19,74 @@ _CHECKS: dict[str, "CheckSpec"] = {}
 
 @dataclass
 class CheckResult:
-    """One compared quantity: mjship's value(s) against the reference, with the tolerance that
-    the physics of the comparison allows (stated in ``tolerance_note``)."""
+    """One compared quantity: mjship's value(s) against the reference.
+
+    Attributes
+    ----------
+    name : str
+        The quantity compared.
+    deviation : float
+        The figure compared with ``tolerance`` (relative unless the summary says otherwise).
+    tolerance : float
+        What the physics of the comparison allows, justified in ``summary``.
+    passed : bool
+        The verdict.
+    summary : str
+        One line: what was compared, the numbers.
+    table : list of dict, optional
+        Rows for the report.
+    plots : list of str
+        Paths of PNG plots written by the check.
+    """
     name: str
-    deviation: float           # the figure compared with `tolerance` (relative unless said)
+    deviation: float
     tolerance: float
     passed: bool
-    summary: str = ""          # one line: what was compared, the numbers
-    table: list | None = None  # optional rows (list of dicts) for the report
+    summary: str = ""
+    table: list | None = None
     plots: list = field(default_factory=list)
 
 
 @dataclass
 class CheckSpec:
+    """A registered check: its name, function, reference and whether it is slow."""
     name: str
     func: Callable
     reference: str
-    issue: int | None
     slow: bool
 
 
-def check(name, reference="", issue=None, slow=False):
+def check(name, reference="", slow=False):
+    """Register the decorated function as the check ``name``.
+
+    Parameters
+    ----------
+    name : str
+        Check name, as selected on the command line.
+    reference : str
+        What mjship is compared with (closed form, paper by author and year, other code).
+    slow : bool
+        Skipped by ``mjship validate --quick``.
+
+    Returns
+    -------
+    callable
+        The decorator; it returns the function unchanged.
+    """
     def deco(func):
-        _CHECKS[name] = CheckSpec(name, func, reference, issue, slow)
+        _CHECKS[name] = CheckSpec(name, func, reference, slow)
         return func
     return deco
 
 
 def discover():
+    """Import every ``mjship.validate.checks_*`` module.
+
+    Returns
+    -------
+    dict of str to CheckSpec
+        The registered checks by name.
+    """
     import mjship.validate as pkg
     for info in pkgutil.iter_modules(pkg.__path__):
         if info.name.startswith("checks_"):
@@ -54,7 +95,22 @@ def discover():
 
 
 def run_checks(outdir, names=None, include_slow=True):
-    """Run the selected checks; failures inside a check become failed results, not crashes."""
+    """Run the selected checks; failures inside a check become failed results, not crashes.
+
+    Parameters
+    ----------
+    outdir : str or Path
+        Folder for the checks' plots (created).
+    names : list of str, optional
+        Run only checks whose name contains one of these (slow ones included).
+    include_slow : bool
+        Without ``names``, run the checks marked slow too.
+
+    Returns
+    -------
+    list of (CheckSpec, list of CheckResult)
+        In check-name order.
+    """
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     results = []
@@ -72,7 +128,31 @@ def run_checks(outdir, names=None, include_slow=True):
     return results
 
 
+def _table_lines(table):
+    keys = list(table[0])
+    lines = ["", "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    for row in table:
+        lines.append("| " + " | ".join(
+            f"{row[k]:.4g}" if isinstance(row[k], float) else str(row[k]) for k in keys) + " |")
+    lines.append("")
+    return lines
+
+
 def write_report(results, outdir):
+    """Write ``report.md``: a summary table, then per check its reference, results and plots.
+
+    Parameters
+    ----------
+    results : list of (CheckSpec, list of CheckResult)
+        As returned by :func:`run_checks`.
+    outdir : str or Path
+        Folder of the report (the plots are linked by file name).
+
+    Returns
+    -------
+    Path
+        The report file.
+    """
     outdir = Path(outdir)
     lines = ["# mjship validation report", "",
              "| check | reference | quantity | deviation | tolerance | result |",
@@ -87,12 +167,7 @@ def write_report(results, outdir):
         for r in outs:
             lines.append(f"- **{r.name}**: {r.summary}")
             if r.table:
-                keys = list(r.table[0])
-                lines += ["", "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
-                for row in r.table:
-                    lines.append("| " + " | ".join(
-                        f"{row[k]:.4g}" if isinstance(row[k], float) else str(row[k]) for k in keys) + " |")
-                lines.append("")
+                lines += _table_lines(r.table)
             for p in r.plots:
                 lines.append(f"![{r.name}]({Path(p).name})")
         lines.append("")
