@@ -108,6 +108,7 @@ def peak_rms(t, roll, t_from):
 
 
 def plot_sweep(res, lambdas, path, title):
+    """Roll (rms of peaks, deg) against lambda/L per hull and keel case, saved as PNG at path."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

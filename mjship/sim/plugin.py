@@ -17,7 +17,7 @@ coordinates (see there), which the core sums into one product per step.
 Life of a plugin
 ----------------
 1. ``Plugin(ship, params, scenario)``: parse ``params`` (the scenario's ``[[plugins]]`` table,
-   read with :class:`mjship.plugins.Params`); raise :class:`mjship.errors.InputError` naming
+   read with :class:`mjship.Params`); raise :class:`mjship.errors.InputError` naming
    the field for a bad value. ``scenario`` is resolved and immutable.
 2. ``edit_spec(spec, ctx)``: optional, before compile: add bodies, joints, actuators (fins,
    rudders, floodwater) to the :class:`mujoco.MjSpec`; ``ctx.hull`` is the hull body. Every

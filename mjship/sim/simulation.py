@@ -1,25 +1,9 @@
 """The step loop: MuJoCo integrates the bodies, plugins supply the hydrodynamic forces.
 
-Equations of motion of the hull (free joint, generalised velocity nu = [v_G earth, omega body]):
-
-    (M + A_inf) nu_dot = f_passive - f_bias + sum_p Q_p
-
-with the plugins' constant infinite-frequency added mass A_inf acting on nu itself (translations
-in the earth frame, rotations about the body axes) and Q_p each plugin's wrench mapped to
-generalised forces (force as is, moment rotated into the body frame because the free joint's
-angular velocity is body-fixed). This is Cummins's equation in the seakeeping frame, where the
-coefficients were computed (Cummins 1962; Vredeveldt & Journee 1993, eq. 2.1); for small angles
-it equals the body-frame form, and being constant it conserves the fluid's impulse (a rotated,
-time-varying A would make a decaying hull drift sideways unless its d(A)/dt terms were added).
-A_inf enters exactly, without a one-step lag, by the route checked in DESIGN.md: mj_step1, solve
-the system above for nu_dot, set qfrc_applied = Q - A_inf nu_dot (so MuJoCo's own solve
-M nu_dot = ... + qfrc_applied returns the same nu_dot), then mj_step2 (semi-implicit Euler:
-nu_{n+1} = nu_n + dt nu_dot_n, q_{n+1} = q_n + dt nu_{n+1}).
-With extra constrained bodies (floodwater joints) nu_dot above is the unconstrained estimate.
-
-Plugins' own states advance after mj_step2 with the state at t_n and ``state.nu_next`` = nu_{n+1}
-(the velocity that the position update used), so a linear state (radiation memory) driven by the
-velocity is advanced consistently with the integrator.
+(M + A_inf) nu_dot = f_passive - f_bias + sum_p Q_p (Cummins 1962 in the seakeeping frame), with
+the plugins' constant A_inf included exactly between ``mj_step1`` and ``mj_step2``; plugin states
+advance after the step with ``state.nu_next``. Physical events (capsize, sinking, divergence) end
+a run cleanly. Derivation and numerics: docs/theory/equations_of_motion.md.
 """
 from __future__ import annotations
 
@@ -37,7 +21,13 @@ from mjship.sim.recorder import Recorder
 
 
 class Simulation:
-    """One run of a :class:`mjship.sim.scenario.Scenario`."""
+    """One run of a :class:`mjship.sim.scenario.Scenario`.
+
+    Attributes after construction: ``model``/``data`` (MuJoCo), ``plugins`` and their labels
+    ``plugin_names``, ``scenario`` (resolved copy), ``U`` [m/s], ``A_inf`` (6x6), ``eq`` (the
+    calm-water equilibrium); after :meth:`run`: ``event``, ``event_time``, ``event_message``,
+    ``wall_time`` [s] and, when a plugin raised, ``partial`` (the record so far).
+    """
 
     def __init__(self, scenario, ship=None):
         """Build the model and the plugins of ``scenario`` (a :class:`Scenario`, not changed;
@@ -294,7 +284,22 @@ def _version():
 
 
 def simulate(scenario, ship=None, progress=False):
-    """Build and run a scenario (object or path). Returns (record, simulation)."""
+    """Build and run a scenario.
+
+    Parameters
+    ----------
+    scenario : Scenario or str or Path
+        A scenario, or the path of a scenario TOML file.
+    ship : mjship.ship.Ship, optional
+        Overrides the scenario's ship file.
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    (record, simulation) : the run record (xarray Dataset, :mod:`mjship.io.records`) and the
+    :class:`Simulation` (its ``event``, ``wall_time``, model and plugins).
+    """
     from mjship.sim.scenario import Scenario
 
     if not isinstance(scenario, Scenario):
