@@ -1,26 +1,22 @@
-"""Nonlinear roll damping moment for the time domain.
+"""Nonlinear roll damping: a moment about the body x axis through G, linear, quadratic and cubic
+in the roll rate, from given coefficients or from Ikeda's component method.
 
     M_x = -(B1 p + B2 p |p| + B3 p^3)        about the body x axis through G
 
 p = body-frame roll rate (state.omega[0]); the moment vector (M_x, 0, 0) in body axes is
-returned rotated to the earth frame (plugin protocol). The three terms are the velocity forms
-whose equivalent linear value is B1 + 8/(3 pi) omega phi_a B2 + 3/4 omega^2 phi_a^2 B3
-(Himeno 1981 eq. 15; :mod:`mjship.rolldamping.equivalent`).
+returned rotated to the earth frame (no force). The three terms are the velocity forms whose
+equivalent linear value for roll phi_a cos(omega t) is B1 + 8/(3 pi) omega phi_a B2
++ 3/4 omega^2 phi_a^2 B3 (Himeno 1981 eq. 15; mjship/rolldamping/equivalent.py).
 
-Scenario parameters (``[[plugins]] name = "roll_damping"``):
-
-``mode = "coefficients"`` (default): ``linear`` B1 [N m s/rad], ``quadratic`` B2 [N m s^2/rad^2],
-``cubic`` B3 [N m s^3/rad^3].
-
-``mode = "ikeda"``: Ikeda's components (:mod:`mjship.rolldamping.ikeda`) for the ship's hull and
-bilge keels, each in its own velocity form: friction, lift and wave are linear in p; the eddy
-part is quadratic; the bilge-keel normal force is linear + quadratic (C_D = 22.5 b/(pi r phi_a f)
-+ 2.4); the bilge-keel hull pressure (whose S_0 depends on phi_a) is fitted by B1 + B2 form over
-``fit_amplitudes_deg`` (default [2, 30]). The frequency-dependent parts are evaluated at
-``omega`` [rad/s] (the roll natural frequency or the wave frequency; required). Other keys:
-``speed`` [m/s] (default 0), ``components`` (list, default all of friction, eddy, lift,
-bk_normal, bk_hull; add "wave" only if no radiation plugin supplies B44), ``wave_damping`` B_W0
-[N m s/rad] (used with "wave"), ``stations`` (default 41), ``turbulent_friction`` (default true).
+``mode = "coefficients"`` takes B1, B2, B3 as given. ``mode = "ikeda"`` builds them from Ikeda's
+components for the ship's hull and bilge keels (Ikeda, Himeno & Tanaka 1978; Himeno 1981;
+mjship/rolldamping/ikeda.py, docs/theory/roll_damping.md), each in its own velocity form:
+friction, lift and wave are linear in p; the eddy part is quadratic; the bilge-keel normal force
+is linear + quadratic (C_D = 22.5 b/(pi r phi_a f) + 2.4); the bilge-keel hull pressure (whose
+S_0 depends on phi_a) is fitted by the B1 + B2 form over the amplitudes ``fit_amplitudes_deg``.
+The frequency-dependent parts are evaluated at one roll frequency ``omega`` (the natural
+frequency or the wave frequency). Add the "wave" component only if no radiation plugin supplies
+B44 already.
 """
 from __future__ import annotations
 
@@ -28,7 +24,7 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.rolldamping.equivalent import fit_velocity_form
-from mjship.sim.plugin import Plugin
+from mjship.sim.plugin import Parameter, Plugin
 from mjship.sim.params import Params
 
 _ALL = ("friction", "eddy", "lift", "wave", "bk_normal", "bk_hull")
@@ -51,13 +47,31 @@ def ikeda_velocity_forms(ship, omega, speed=0.0, components=_DEFAULT, wave_dampi
 
 
 class RollDamping(Plugin):
+    """-(B1 p + B2 p |p| + B3 p^3) about the body x axis, coefficients given or from Ikeda."""
+
     name = "roll_damping"
+    output_units = {"roll_moment": "N m"}
+    parameters = (
+        Parameter("mode", "", '"coefficients"', '"coefficients" (B1, B2, B3 given) or "ikeda"'),
+        Parameter("linear", "N m s/rad", "0", "B1 (coefficients mode)"),
+        Parameter("quadratic", "N m s^2/rad^2", "0", "B2 (coefficients mode)"),
+        Parameter("cubic", "N m s^3/rad^3", "0", "B3 (coefficients mode)"),
+        Parameter("omega", "rad/s", "required (ikeda mode)",
+                  "roll frequency of the frequency-dependent components"),
+        Parameter("speed", "m/s", "0", "ship speed in Ikeda's components"),
+        Parameter("components", "", '["friction", "eddy", "lift", "bk_normal", "bk_hull"]',
+                  'Ikeda components summed (also "wave")'),
+        Parameter("wave_damping", "N m s/rad", "0", 'B_W0, zero-speed wave damping for "wave"'),
+        Parameter("fit_amplitudes_deg", "deg", "[2, 30]",
+                  "roll amplitude range of the B1 + B2 fit"),
+        Parameter("stations", "1", "41", "hull strips for Ikeda's components"),
+        Parameter("turbulent_friction", "", "true",
+                  "keep the turbulent term of Kato's friction coefficient"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario,
-                   {"mode", "linear", "quadratic", "cubic", "omega", "speed", "components",
-                    "wave_damping", "fit_amplitudes_deg", "stations", "turbulent_friction"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         mode = self.params.get("mode", "coefficients")
         if mode not in ("coefficients", "ikeda"):
             raise InputError("must be 'coefficients' or 'ikeda'", file=p.file, field=p.field("mode"), value=mode)
@@ -90,6 +104,7 @@ class RollDamping(Plugin):
         self._m = 0.0
 
     def force(self, t, state, x):
+        """The roll moment from the body-frame roll rate, along the hull's x axis in earth axes."""
         pr = float(state.omega[0])
         m = -(self.b1 * pr + self.b2 * pr * abs(pr) + self.b3 * pr ** 3)
         self._m = m
@@ -98,6 +113,7 @@ class RollDamping(Plugin):
         return f
 
     def outputs(self):
+        """``roll_moment``: M_x of the last step [N m]."""
         return {"roll_moment": self._m}
 
 
