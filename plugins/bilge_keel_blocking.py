@@ -1,42 +1,21 @@
-"""Bilge-keel blocking roll damping after Lin & Kuang (2008), seed 000 eqs. 16-24.
+"""Bilge-keel blocking roll damping (Lin & Kuang 2008, eqs. 16-24): the pressure missing from the
+area each bilge keel blocks on its downstream side, as a force on the hull and its moment about G.
 
-The keels "block" the flow: over an effective area on the downstream side of each keel the
-pressure that potential flow would have exerted is missing (eq. 17 deducts A_block from the
-wetted surface of the pressure integral). Per keel segment j (mjship.rolldamping.bilge_keel):
-
-    A_j(t)  = W_block H_bk L_j(t)                          (eq. 18)
-    L_j(t)  = R_j(t) dl_j, R_j the submerged fraction of the segment's mid-span line against
-              the incident-wave surface (eq. 19; zero when the keel is out of the water)
+    dF_j = p_j A_j n_t,   dM_j = r_j x dF_j,   A_j(t) = W_block H_bk R_j(t) dl_j   (eqs. 17-19)
     W_block = sum_{k=0..K} C_{2k+1} (theta_m omega_bar)^{2k+1},  C_{2k+1} = 1/(K+1)  (eqs. 20-24)
-    omega_bar = sum A_i omega_i / sum A_i of the incident waves (eq. 22), made non-dimensional
-              as omega_bar sqrt(L/g) (the paper's frequency scale, its Fig. 2), or taken in rad/s
-              with ``frequency_scale = "dimensional"``
-    dF_j    = p_j A_j n_t,   dM_j = r_j x dF_j   (earth frame, about G)
 
-n_t = -sign(u_n) n_plate is the outward normal of the trailing (downstream) face, u_n the normal
-component of the keel's velocity relative to the water (incident-wave orbital velocity
-subtracted): removing the pressure p_j from that face leaves a force opposite to the keel's
-motion, i.e. damping.
-
-Which pressure (``pressure``):
-  "total" (default): p_j = -rho g z + p_dyn, hydrostatic + incident-wave dynamic pressure at the
-     segment's mid-span point: the pressure that mjship's body-nonlinear plugins (hydrostatics,
-     Froude-Krylov) integrate over the instantaneous wetted hull, so deducting A_block from the
-     surface of that integral is eq. 17 read literally. The moment is then Coulomb-like
-     (|M| ~ p A r, sign -sign(u_n)) and, through W_block ~ theta_m omega, its equivalent linear
-     damping is nearly amplitude-independent. On a 154 m Lewis-form frigate (span 1.25 m, keels
-     102 m, 5-15 deg, omega_n) it gives 2.2-3.3 times Ikeda's bilge-keel component.
-  "stagnation": p_j = 1/2 rho u_n^2, the pressure potential flow recovers on the downstream face
-     of a plate and the separated wake does not (the Landau-Lifshitz blocking picture): a
-     quadratic damping with drag coefficient W_block. Physically cleaner for a thin keel (the
-     hydrostatic pressure acts on both faces), but on the same frigate only 0.2-1 % of Ikeda's
-     component, far from the paper's "about one third" effect; kept for comparison.
-
-theta_m (``theta_m_deg``): a number (the paper's procedure: the roll magnitude of a run without
-keels) or "online" (default): the largest |roll| over the last roll period 2 pi/omega_bar (in
-a decay: the largest so far until one period has passed).
-Other keys: ``omega`` [rad/s] (the frequency in calm water, where there are no incident waves;
-required there), ``order`` K (default 3), ``frequency_scale`` ("froude" | "dimensional").
+per keel segment j (mjship/rolldamping/bilge_keel.py): R_j is the submerged fraction of the
+segment's mid-span line against the incident-wave surface, omega_bar the amplitude-weighted
+mean encounter frequency of the sea (eq. 22; a given ``omega`` in calm water), made
+non-dimensional as omega_bar sqrt(L/g) by default, and theta_m the roll magnitude (given, or
+the largest |roll| over the last roll period). n_t = -sign(u_n) n_plate is the outward normal of
+the downstream face, u_n the keel's normal velocity relative to the water (incident orbital
+velocity subtracted), so removing p_j there leaves a force opposing the keel's motion. The
+pressure p_j is the total (hydrostatic + incident-wave) pressure at the segment's mid-span point
+(``pressure = "total"``, eq. 17 read literally) or the stagnation pressure 1/2 rho u_n^2
+(``"stagnation"``). Force in the earth frame, moment about G along the earth axes. The model:
+docs/theory/bilge_keel_blocking.md; the pressure choice, theta_m and omega_bar:
+docs/theory/plugin_bilge_keel_blocking.md.
 """
 from __future__ import annotations
 
@@ -46,7 +25,7 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.rolldamping.bilge_keel import keel_geometry, submerged_fraction, w_block, weighted_frequency
-from mjship.sim.plugin import Plugin
+from mjship.sim.plugin import Parameter, Plugin
 from mjship.sim.params import Params
 
 
@@ -60,12 +39,25 @@ def _cross(a, b):
 
 
 class BilgeKeelBlocking(Plugin):
+    """The blocked-area pressure force of Lin & Kuang 2008 on the ship's bilge keels."""
+
     name = "bilge_keel_blocking"
+    output_units = {"w_block": "1", "theta_m": "rad", "submerged_length": "m",
+                    "roll_moment": "N m"}
+    parameters = (
+        Parameter("pressure", "", '"total"', 'pressure removed: "total" or "stagnation"'),
+        Parameter("theta_m_deg", "deg", '"online"',
+                  'roll magnitude theta_m, or "online": largest |roll| over the last period'),
+        Parameter("omega", "rad/s", "the sea's mean encounter frequency; required in calm water",
+                  "frequency omega_bar (replaces the sea's)"),
+        Parameter("order", "1", "3", "K: W_block has the odd powers up to 2K + 1"),
+        Parameter("frequency_scale", "", '"froude"',
+                  'omega_bar sqrt(L/g) ("froude") or omega_bar in rad/s ("dimensional")'),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario,
-                   {"pressure", "theta_m_deg", "omega", "order", "frequency_scale"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         self._p = p
         self.pressure = self.params.get("pressure", "total")
         if self.pressure not in ("stagnation", "total"):
@@ -100,6 +92,7 @@ class BilgeKeelBlocking(Plugin):
         self._out = {}
 
     def setup(self, ctx):
+        """Fix omega_bar (the sea's weighted encounter frequency or ``omega``) and the period."""
         self.sea = ctx.sea
         if self.sea is not None:
             omega = weighted_frequency(self.sea.amplitude, self.sea.encounter_omega)
@@ -127,6 +120,7 @@ class BilgeKeelBlocking(Plugin):
         return h[0][1]
 
     def force(self, t, state, x):
+        """Sum of p_j A_j n_t over the keel segments and its moment about G."""
         R, pos = state.R, state.pos
         a = pos + self.a_b @ R.T
         b = pos + self.b_b @ R.T
@@ -162,6 +156,7 @@ class BilgeKeelBlocking(Plugin):
         return f
 
     def outputs(self):
+        """W_block, theta_m, the submerged keel length and the roll moment of the last step."""
         return dict(self._out)
 
 
