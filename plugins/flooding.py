@@ -2,33 +2,33 @@
 floodwater as MuJoCo bodies that move with the ship (Vredeveldt & Journee 1993, ch. 4 and app. B;
 Trincas, floodwater sloshing).
 
-What it does each step (the ship file's [[compartments]] / [[openings]], mjship.flooding):
+What it does each step (the ship file's [[compartments]] / [[openings]], mjship/flooding/):
   * force(): the pose (G, R) fixes the compartments' levels (exact clipping, free surface
     horizontal in the earth frame), the strips' heights and, with waves, the sea surface at the
     damage openings. The floodwater bodies get their masses and centres from that (model.body_mass,
     body_ipos, body_pos; MuJoCo applies them from the next step: a one-step lag). The returned
-    wrench is the water-jet reaction at the sea openings (mjship.flooding.model.jet_wrench);
-    the weight of the water, its free-surface shift and its sloshing act through the bodies.
-  * advance(): the flooding ODE (water volumes, air masses, volume through each opening; the
-    plugin's own states) over the step with the pose frozen (implicit ROS2 by default, as the
-    seed's implicit trapezoidal rule: an air cushion behind a big hole is stiff; ``substeps``).
+    wrench is the water-jet reaction at the sea openings (mjship/flooding/model.py, jet_wrench),
+    earth-frame force and moment about G; the weight of the water, its free-surface shift and
+    its sloshing act through the bodies.
+  * advance(): the flooding ODE (water volumes, air masses, volume through each opening: the
+    plugin's own states) over the step with the pose frozen. The default, the L-stable Rosenbrock
+    method ROS2 (Verwer, Spee, Blom & Hundsdorfer 1999), is implicit like the trapezoidal rule of
+    Vredeveldt & Journee 1993 (app. B), because an air cushion behind a big hole is stiff.
 
-Floodwater bodies (mjship.flooding.sloshing), ``sloshing`` = "pendulum" (default): per
-compartment a rigid part and a hinge pendulum tuned to the lowest transverse sloshing mode
-omega_1^2 = (pi g / b) tanh(pi h / b), ``damping_ratio`` of critical on its hinge; statically they
-put the water's centre exactly at the quasi-static centre. ``"quasi_static"``: one rigid body at
-the quasi-static centre (the instantaneous free-surface level, no sloshing lag).
+Floodwater bodies (mjship/flooding/sloshing.py): with ``sloshing = "pendulum"`` per compartment a
+rigid part and a hinge pendulum tuned to the lowest transverse sloshing mode
+omega_1^2 = (pi g / b) tanh(pi h / b) (Trincas, after Abramson 1966), damped on its hinge;
+statically they put the water's centre exactly at the quasi-static centre. ``"quasi_static"``:
+one rigid body at the quasi-static centre (the instantaneous free-surface level, no sloshing lag).
 
 The added-weight method: the hull's buoyancy is that of the intact hull (the hydrostatics
 plugins), the floodwater is added mass. Gravity and inertia of the water come from MuJoCo.
+Theory: docs/theory/flooding.md and docs/theory/sloshing.md.
 
-Parameters: sloshing ("pendulum" | "quasi_static"), damping_ratio (0.05), method ("ros2" |
-"heun" | "rk4"), substeps (1), jet (true: include the jet reaction), open_time (s, added to every
-opening's own open_time, default 0).
-Outputs (out_flooding_*): <compartment>_volume [m^3], _level [m, earth z of the free surface],
-_level_hull [m, above the compartment's lowest point at the pose], _pressure [Pa gauge],
-_slosh [rad, pendulum angle], <opening>_flow [m^3/s, at the start of the step], water_mass [kg], conservation [relative
-error of sum V - inflow], jet_fy [N].
+Outputs, per compartment c: c_volume, c_level (earth z of the free surface), c_level_hull (above
+the compartment's lowest point at the pose), c_pressure (gauge air pressure), c_slosh (pendulum
+angle); per opening o: o_flow (at the start of the step); water_mass, conservation (relative
+error of sum V - inflow), jet_fy (units in ``output_units``).
 """
 from __future__ import annotations
 
@@ -37,17 +37,27 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.flooding.sloshing import FloodwaterBodies
-from mjship.sim.plugin import Plugin
+from mjship.sim.plugin import Parameter, Plugin
 from mjship.sim.params import Params
 
 
 class Flooding(Plugin):
+    """Flooding ODE through the ship's openings, with the floodwater as MuJoCo bodies."""
+
     name = "flooding"
+    parameters = (
+        Parameter("sloshing", "", '"pendulum"',
+                  'floodwater bodies: "pendulum" or "quasi_static"'),
+        Parameter("damping_ratio", "1", "0.05", "fraction of critical damping of the pendulums"),
+        Parameter("method", "", '"ros2"', 'flooding ODE integrator: "ros2", "heun" or "rk4"'),
+        Parameter("substeps", "1", "1", "ODE steps per simulation step"),
+        Parameter("jet", "", "true", "include the water-jet reaction force"),
+        Parameter("open_time", "s", "0", "added to every opening's own open_time"),
+    )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
-        p = Params(self.name, params, scenario,
-                   {"sloshing", "damping_ratio", "method", "substeps", "jet", "open_time"})
+        p = Params(self.name, params, scenario, self.parameter_names())
         mode = self.params.get("sloshing", "pendulum")
         if mode not in ("pendulum", "quasi_static"):
             raise InputError("must be 'pendulum' or 'quasi_static'", file=p.file,
@@ -82,11 +92,21 @@ class Flooding(Plugin):
         self._jet = np.zeros(6)
         self._batch = None
         self._flows = None
+        units = {}
+        for nm in self.cs.names:
+            units.update({f"{nm}_volume": "m^3", f"{nm}_level": "m", f"{nm}_level_hull": "m",
+                          f"{nm}_pressure": "Pa", f"{nm}_slosh": "rad"})
+        for o in self.fm.strips.openings:
+            units[f"{o.name}_flow"] = "m^3/s"
+        units.update(water_mass="kg", conservation="1", jet_fy="N")
+        self.output_units = units
 
     def edit_spec(self, spec, ctx):
+        """Add the floodwater bodies (and pendulum hinges) to the hull."""
         self.bodies.edit_spec(spec, ctx.hull.name)
 
     def setup(self, ctx):
+        """Bind the floodwater bodies and give them the initial water."""
         self.data = d = ctx.data
         self.dt = ctx.dt
         self.sea = ctx.sea
@@ -97,6 +117,7 @@ class Flooding(Plugin):
         mujoco.mj_forward(ctx.model, d)
 
     def initial_state(self):
+        """The initial water volumes, air masses and passed volumes."""
         return self.x0.copy()
 
     def _update(self, x, pos, R, t):
@@ -114,6 +135,7 @@ class Flooding(Plugin):
         return snap
 
     def force(self, t, state, x):
+        """Update the floodwater bodies to the pose; return the jet reaction (or zero)."""
         snap = self._update(x, state.pos, state.R, t)
         if self.method == "ros2":
             # the Jacobian's batch holds the flows at x in its first row: evaluate once
@@ -128,6 +150,7 @@ class Flooding(Plugin):
         return self._jet
 
     def advance(self, dt, t, state, x):
+        """Integrate the flooding ODE over the step with the pose frozen."""
         snap = self._snap
         h = dt / self.substeps
         for k in range(self.substeps):
@@ -138,6 +161,7 @@ class Flooding(Plugin):
         return x
 
     def outputs(self):
+        """Levels, volumes, pressures, flows and checks of the last step (module docstring)."""
         fm, x, snap = self.fm, self._x, self._snap
         if snap is None:
             return {}
