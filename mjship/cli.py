@@ -13,6 +13,12 @@ from mjship.errors import InputError, MeshError
 
 
 def build_parser():
+    """The ``mjship`` argument parser with every discovered subcommand.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     parser = argparse.ArgumentParser(prog="mjship", description="Ship motions in waves with MuJoCo.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     import mjship.commands as pkg
@@ -24,6 +30,18 @@ def build_parser():
 
 
 def main(argv=None):
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        Exit code: 0 success, 1 a failed validation check, 2 bad input or usage.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):

@@ -6,7 +6,19 @@ class MjshipError(Exception):
 
 
 class InputError(MjshipError, ValueError):
-    """Bad user input. The message names the file, the field and the offending value."""
+    """Bad user input. The message names the file, the field and the offending value.
+
+    Parameters
+    ----------
+    message : str
+        What is wrong.
+    file : str, optional
+        The input file.
+    field : str, optional
+        Dotted field name in it.
+    value : optional
+        The offending value.
+    """
 
     def __init__(self, message, file=None, field=None, value=None):
         self.file, self.field, self.value = file, field, value

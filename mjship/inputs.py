@@ -10,7 +10,25 @@ from mjship.errors import InputError
 
 
 def read_text(path, what):
-    """The text of an input file; an unreadable file raises InputError naming it."""
+    """The text of an input file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    what : str
+        What it is (``"ship"``, ``"scenario"``), for the error message.
+
+    Returns
+    -------
+    str
+        Its text.
+
+    Raises
+    ------
+    InputError
+        Naming the file when it cannot be read.
+    """
     from pathlib import Path
 
     path = Path(path)
@@ -22,6 +40,25 @@ def read_text(path, what):
 
 
 def parse_toml(text, file):
+    """Parse TOML text.
+
+    Parameters
+    ----------
+    text : str
+        TOML text.
+    file : str
+        Its file name, for the error message.
+
+    Returns
+    -------
+    dict
+        The parsed tables.
+
+    Raises
+    ------
+    InputError
+        For text that is not valid TOML.
+    """
     import tomllib
 
     try:
@@ -31,7 +68,24 @@ def parse_toml(text, file):
 
 
 def check_keys(table, allowed, file, prefix=""):
-    """Reject keys outside ``allowed`` (naming the first one and listing the allowed ones)."""
+    """Reject keys outside ``allowed``.
+
+    Parameters
+    ----------
+    table : dict
+        The table read.
+    allowed : iterable of str
+        Its allowed keys.
+    file : str
+        File name, for the error message.
+    prefix : str
+        Dotted path of the table in the file (e.g. ``"hull"``).
+
+    Raises
+    ------
+    InputError
+        Naming the first unknown key and listing the allowed ones.
+    """
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise InputError(f"unknown key (allowed: {', '.join(sorted(allowed)) or 'none'})",
@@ -40,7 +94,19 @@ def check_keys(table, allowed, file, prefix=""):
 
 
 class TableReader:
-    """Access to one table; ``prefix`` is its dotted path in the file (e.g. "hull")."""
+    """Typed access to one TOML table, with errors naming the file, field and value.
+
+    Parameters
+    ----------
+    table : dict or None
+        The table.
+    file : str
+        File name, for error messages.
+    prefix : str
+        Dotted path of the table in the file (e.g. ``"hull"``).
+    allowed : iterable of str, optional
+        Allowed keys; others raise :class:`InputError` at once.
+    """
 
     def __init__(self, table, file, prefix="", allowed=None):
         self.table, self.file, self.prefix = dict(table or {}), file, prefix
@@ -48,12 +114,15 @@ class TableReader:
             check_keys(self.table, allowed, file, prefix)
 
     def field(self, key):
+        """Dotted field name of ``key`` for messages."""
         return f"{self.prefix}.{key}" if self.prefix else key
 
     def error(self, key, msg):
+        """An :class:`InputError` about ``key`` (to raise) with ``msg`` and its value."""
         return InputError(msg, file=self.file, field=self.field(key), value=self.table.get(key))
 
     def has(self, key):
+        """Whether the table gives ``key``."""
         return key in self.table
 
     def _missing(self, key, default, required):
@@ -62,7 +131,23 @@ class TableReader:
         return default
 
     def number(self, key, default=None, positive=False, nonnegative=False, required=False):
-        """A finite float; without ``default`` the key is required."""
+        """A finite number.
+
+        Parameters
+        ----------
+        key : str
+            The key.
+        default : float, optional
+            Value when absent; without it the key is required.
+        positive, nonnegative : bool
+            Reject values <= 0, or < 0.
+        required : bool
+            Required even with a default.
+
+        Returns
+        -------
+        float
+        """
         if key not in self.table:
             return self._missing(key, default, required)
         v = self.table[key]
@@ -76,6 +161,23 @@ class TableReader:
         return v
 
     def string(self, key, default=None, choices=None, required=False):
+        """A string, optionally one of ``choices``.
+
+        Parameters
+        ----------
+        key : str
+            The key.
+        default : str, optional
+            Value when absent (unless ``required``).
+        choices : iterable of str, optional
+            Allowed values.
+        required : bool
+            Raise when absent.
+
+        Returns
+        -------
+        str or None
+        """
         if key not in self.table:
             return self._missing(key, default, required) if required else default
         v = self.table[key]
@@ -86,7 +188,21 @@ class TableReader:
         return v
 
     def array(self, key, shape, default=None):
-        """A finite float array of the given shape (None/default when absent)."""
+        """A finite float array of a given shape.
+
+        Parameters
+        ----------
+        key : str
+            The key.
+        shape : tuple of int
+            Required shape.
+        default : optional
+            Returned when absent.
+
+        Returns
+        -------
+        ndarray or the default
+        """
         if key not in self.table:
             return default
         try:
@@ -100,10 +216,23 @@ class TableReader:
         return a
 
     def vector(self, key, n, default=None):
+        """A finite float array of length ``n`` (``default`` when absent)."""
         return self.array(key, (n,), default)
 
     def matrix6(self, key, default=None):
-        """A 6x6 matrix, given in full or as its 6-element diagonal."""
+        """A 6x6 matrix, given in full or as its 6-element diagonal.
+
+        Parameters
+        ----------
+        key : str
+            The key.
+        default : optional
+            Returned when absent.
+
+        Returns
+        -------
+        ndarray (6, 6) or the default
+        """
         if key not in self.table:
             return default
         v = np.asarray(self.table[key], dtype=object)

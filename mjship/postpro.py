@@ -14,10 +14,30 @@ from mjship.errors import InputError
 
 
 def harmonic_fit(t, x, omega, n_periods=None, t_start=None, trend=True):
-    """Complex amplitude X of x(t) at omega (x ~ c0 + c1 t + Re(X e^{-i omega t})).
+    """Complex amplitude X of x(t) at omega, x ~ c0 + c1 t + Re(X e^{-i omega t}).
 
-    Uses the last ``n_periods`` whole periods (default: all whole periods after t_start).
-    x may be (n,) or (n, m). Returns (X, rms residual / |X|)."""
+    Parameters
+    ----------
+    t : ndarray (n,)
+        Times [s].
+    x : ndarray (n,) or (n, m)
+        Record(s).
+    omega : float
+        Frequency [rad/s].
+    n_periods : int, optional
+        Use the last ``n_periods`` whole periods (default: all whole periods after ``t_start``).
+    t_start : float, optional
+        Earliest time used [s] (default: the record's start).
+    trend : bool
+        Fit a linear trend c1 t too (for drifting DOFs).
+
+    Returns
+    -------
+    X : complex or ndarray (m,)
+        Complex amplitude, in x's units.
+    rel : float or ndarray (m,)
+        RMS residual of the fit over |X|.
+    """
     t = np.asarray(t, float)
     x = np.asarray(x, float)
     if omega <= 0:
@@ -42,8 +62,29 @@ def harmonic_fit(t, x, omega, n_periods=None, t_start=None, trend=True):
 
 
 def rao_from_record(rec, sea, omega=None, n_periods=None, t_start=None, ref=(0.0, 0.0)):
-    """RAO (6,) complex [m/m, rad/m] of a regular-wave record: the displacement's harmonic
-    amplitude at the encounter frequency over the wave's complex amplitude at ``ref``."""
+    """RAO of a regular-wave record: the displacement's harmonic amplitude at the encounter
+    frequency over the wave's complex amplitude at ``ref``.
+
+    Parameters
+    ----------
+    rec : xarray.Dataset
+        Run record with ``time`` and ``displacement`` (n, 6).
+    sea : Sea
+        The run's regular (one-component) sea.
+    omega : float, optional
+        Frequency [rad/s] (default: the encounter frequency of the component).
+    n_periods, t_start : optional
+        As :func:`harmonic_fit`.
+    ref : tuple of float
+        Earth-frame (x, y) [m] of the wave's reference point.
+
+    Returns
+    -------
+    rao : ndarray (6,) complex
+        [m/m] for translations, [rad/m] for rotations.
+    rel : ndarray (6,)
+        Relative RMS residual of each fit.
+    """
     if sea.n_components != 1:
         raise InputError("a regular (one-component) sea is needed", field="waves",
                          value=sea.n_components)
@@ -56,8 +97,21 @@ def rao_from_record(rec, sea, omega=None, n_periods=None, t_start=None, ref=(0.0
 
 
 def drift_acceleration(rec, t0):
-    """Mean sway acceleration after t0 from a quadratic fit of the sway record (the signature of
-    a steady drift force)."""
+    """Mean sway acceleration from a quadratic fit of the sway record, the signature of a steady
+    drift force.
+
+    Parameters
+    ----------
+    rec : xarray.Dataset
+        Run record with ``time`` and ``displacement``.
+    t0 : float
+        Start of the fit [s].
+
+    Returns
+    -------
+    float
+        Sway acceleration [m/s^2], in the sense of the record's sway.
+    """
     t = rec["time"].values
     y = rec["displacement"].sel(dof="Sway").values
     sel = t >= t0

@@ -25,7 +25,7 @@ A ship file (all lengths in m, masses in kg; see ``assets/ships/*.toml``)::
     gyradius = [6.4, 25.0, 25.0] # k_xx, k_yy, k_zz about G; or inertia = 3x3 about G
 
     [[appendages.bilge_keels]]   # read by the roll-damping models
-    [[appendages.fins]]          # read by the fin models
+    [[appendages.fins]]          # kept in Ship.appendages; no model reads it yet
     [[compartments]]             # read by the flooding model
     [[openings]]
 
@@ -57,7 +57,39 @@ _HULL_TYPES = {"box", "wigley", "lewis", "mesh"}
 
 @dataclass
 class Ship:
-    """A ship ready for hydrostatics, strip theory and simulation (see module docstring)."""
+    """A ship ready for hydrostatics, strip theory and simulation (see module docstring).
+
+    Attributes
+    ----------
+    name : str
+        Ship name.
+    mesh : trimesh.Trimesh
+        Closed hull surface in the hull frame [m].
+    mass : float
+        Mass [kg].
+    cog : ndarray (3,)
+        G in the hull frame [m].
+    inertia : ndarray (3, 3)
+        Inertia tensor about G, body axes [kg m^2].
+    draft : float
+        Equilibrium draught at midships (x = 0) [m].
+    trim : float
+        Equilibrium trim [rad], bow down positive.
+    rho, g : float
+        Water density [kg/m^3] and gravity [m/s^2].
+    length, beam, depth : float
+        Main dimensions [m] (the mesh's extent for mesh hulls).
+    hull_type : str
+        ``box``, ``wigley``, ``lewis`` or ``mesh``.
+    file : str or None
+        The ship file read.
+    toml_text : str
+        Its text.
+    appendages : dict
+        ``bilge_keels`` and ``fins`` tables as read.
+    compartments_raw, openings_raw : list of dict
+        Flooding tables as read (validated by :meth:`compartments`).
+    """
 
     name: str
     mesh: object                     # trimesh.Trimesh, hull frame
@@ -80,10 +112,12 @@ class Ship:
 
     @property
     def gyradius(self):
+        """Radii of gyration k_xx, k_yy, k_zz about G [m]."""
         return np.sqrt(np.diag(self.inertia) / self.mass)
 
     @property
     def kg(self):
+        """Height of G above the baseline [m]."""
         return float(self.cog[2])
 
     @property
@@ -93,16 +127,49 @@ class Ship:
 
     @property
     def z_equilibrium(self):
-        """Earth-frame height of G at the calm-water equilibrium."""
+        """Earth-frame height of G above the calm waterline at equilibrium [m]."""
         return float(self.cog[2] - self.draft)
 
     @classmethod
     def from_toml(cls, path):
+        """Read a ship file.
+
+        Parameters
+        ----------
+        path : str or Path
+            The TOML ship file; a mesh file is found relative to it.
+
+        Returns
+        -------
+        Ship
+            At its calm-water equilibrium.
+
+        Raises
+        ------
+        InputError
+            For a missing, unreadable or physically inadmissible definition.
+        """
         text = read_text(path, "ship")
         return cls.from_toml_text(text, file=str(path), base_dir=Path(path).parent)
 
     @classmethod
     def from_toml_text(cls, text, file="<string>", base_dir="."):
+        """Build a ship from the text of a ship file.
+
+        Parameters
+        ----------
+        text : str
+            TOML text (module docstring).
+        file : str
+            Name used in error messages.
+        base_dir : str or Path
+            Folder that a relative mesh path is resolved against.
+
+        Returns
+        -------
+        Ship
+            At its calm-water equilibrium.
+        """
         data = parse_toml(text, file)
         check_keys(data, _SECTIONS, file, "")
         for sec in ("hull", "loading"):
@@ -127,7 +194,13 @@ class Ship:
         return ship
 
     def compartments(self):
-        """Validated compartments and openings (the flooding module owns their schema)."""
+        """Validated compartments and openings (the flooding module owns their schema).
+
+        Returns
+        -------
+        mjship.flooding.definition.FloodingDefinition
+            Compartments and openings in the hull frame.
+        """
         from mjship.flooding.definition import parse
         return parse(self.compartments_raw, self.openings_raw, self)
 

@@ -8,6 +8,7 @@ from mjship.errors import InputError
 
 
 def add_common(p):
+    """Add the strip-theory options shared by ``coefficients`` and ``rao`` to the parser ``p``."""
     p.add_argument("ship", help="ship file (TOML)")
     p.add_argument("--omega", type=float, nargs=3, metavar=("MIN", "MAX", "N"),
                    default=(0.2, 2.0, 28), help="wave frequencies: min max count [rad/s]")
@@ -24,6 +25,18 @@ def add_common(p):
 
 
 def frequencies(args):
+    """Wave frequencies from ``--omega MIN MAX N``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``omega`` = (min [rad/s], max [rad/s], count).
+
+    Returns
+    -------
+    ndarray
+        Equally spaced frequencies [rad/s].
+    """
     lo, hi, n = args.omega
     if not (0 < lo < hi) or int(n) < 1 or int(n) != n:
         raise InputError("needs 0 < MIN < MAX and an integer count", field="--omega",
@@ -32,6 +45,18 @@ def frequencies(args):
 
 
 def headings(values):
+    """Wave directions from ``--heading``.
+
+    Parameters
+    ----------
+    values : list of float
+        Directions [deg] (Capytaine's: 180 head seas, 90 from starboard).
+
+    Returns
+    -------
+    ndarray
+        Directions [rad].
+    """
     b = np.radians(np.asarray(values, dtype=float))
     if b.size == 0 or not np.all(np.isfinite(b)):
         raise InputError("headings must be finite numbers of degrees", field="--heading",
@@ -40,6 +65,18 @@ def headings(values):
 
 
 def speeds(values):
+    """Forward speeds from ``--speed``.
+
+    Parameters
+    ----------
+    values : list of float
+        Speeds [m/s], >= 0.
+
+    Returns
+    -------
+    ndarray
+        Speeds [m/s].
+    """
     u = np.asarray(values, dtype=float)
     if u.size == 0 or np.any(~np.isfinite(u)) or np.any(u < 0):
         raise InputError("speeds must be finite and >= 0 m/s", field="--speed", value=values)
@@ -47,6 +84,24 @@ def speeds(values):
 
 
 def build(args, speed_list, heading_list):
+    """Strip-theory HydroDB of the ship named in ``args``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Options of :func:`add_common`.
+    speed_list : ndarray
+        Forward speeds [m/s].
+    heading_list : ndarray
+        Wave directions [rad].
+
+    Returns
+    -------
+    ship : Ship
+        The ship read.
+    db : xarray.Dataset
+        6-DOF coefficients about G, with the mesh's hydrostatic stiffness.
+    """
     from mjship.ship import Ship
     from mjship.strip.strip3d import StripModel
 
@@ -66,6 +121,7 @@ def build(args, speed_list, heading_list):
 
 
 def add_parser(sub):
+    """Register the ``coefficients`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("coefficients", help="strip-theory added mass, damping and wave forces "
                                             "(HydroDB netCDF, Capytaine names)")
     add_common(p)
@@ -77,6 +133,8 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship coefficients`` with the parsed ``args`` (writes the HydroDB netCDF); returns
+    the exit code."""
     from mjship.hydrodb import save_hydrodb
 
     _, db = build(args, speeds(args.speed), headings(args.heading))

@@ -9,6 +9,7 @@ import numpy as np
 
 
 def add_parser(sub):
+    """Register the ``decay`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("decay", help="roll decay analysis (extinction curve, damping coefficients)")
     p.add_argument("record", help="record netCDF or CSV (time, roll [rad] or roll_deg)")
     p.add_argument("--cubic", action="store_true", help="fit a cubic term too")
@@ -19,6 +20,8 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship decay`` with the parsed ``args`` (prints the analysis, optionally plots it);
+    returns the exit code."""
     from mjship.io.records import read_motion as read_record
     from mjship.rolldamping.decay import analyse
 

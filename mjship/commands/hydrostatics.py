@@ -12,7 +12,18 @@ from mjship.errors import InputError
 
 
 def parse_heels(spec):
-    """'start:stop:step' (degrees, stop included) or a comma list '0,10,30' -> degrees array."""
+    """Heel angles from ``--heel``.
+
+    Parameters
+    ----------
+    spec : str
+        ``start:stop:step`` (stop included) or a comma list ``0,10,30``, in degrees.
+
+    Returns
+    -------
+    ndarray
+        Heels [deg] in [-180, 180].
+    """
     text = str(spec).strip()
     try:
         if ":" in text:
@@ -37,6 +48,7 @@ def parse_heels(spec):
 
 
 def add_parser(sub):
+    """Register the ``hydrostatics`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("hydrostatics", help="hydrostatics, restoring matrix and GZ/KN curve")
     p.add_argument("ship", help="ship definition file (TOML)")
     p.add_argument("--heel", default="0:90:5",
@@ -48,7 +60,23 @@ def add_parser(sub):
 
 
 def compute(ship, heels_deg, free_trim=True):
-    """All figures of the command as a JSON-ready dict."""
+    """All figures of the command as a JSON-ready dict.
+
+    Parameters
+    ----------
+    ship : Ship
+        The ship at its loading.
+    heels_deg : ndarray
+        Heels for the GZ curve [deg], positive lifting port.
+    free_trim : bool
+        Free trim (else the upright trim) at each heel.
+
+    Returns
+    -------
+    dict
+        Upright hydrostatics, the 6x6 restoring matrix about G and the GZ / KN curve (SI,
+        angles in degrees; hull frame x forward, y port, z up from the keel).
+    """
     from mjship import hydrostatics as hs
 
     h = hs.hydrostatics(ship.mesh, ship.draft, trim=ship.trim, rho=ship.rho, g=ship.g,
@@ -85,6 +113,8 @@ def _json_safe(o):
 
 
 def run(args):
+    """Run ``mjship hydrostatics`` with the parsed ``args`` (prints tables or JSON); returns the
+    exit code."""
     from mjship.ship import Ship
 
     heels = parse_heels(args.heel)

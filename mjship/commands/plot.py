@@ -5,6 +5,7 @@ from pathlib import Path
 
 
 def add_parser(sub):
+    """Register the ``plot`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("plot", help="plot a simulation record (motions, forces, outputs)")
     p.add_argument("record", help="record netCDF written by `mjship simulate`")
     p.add_argument("--out", default=None, help="folder for the PNGs (default: <record>_plots)")
@@ -12,6 +13,7 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship plot`` with the parsed ``args`` (writes the PNGs); returns the exit code."""
     from mjship.io.records import load_record
 
     from mjship.errors import InputError

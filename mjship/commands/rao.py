@@ -8,6 +8,7 @@ from mjship.commands.coefficients import add_common, build, headings, speeds
 
 
 def add_parser(sub):
+    """Register the ``rao`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("rao", help="response amplitude operators in regular waves")
     add_common(p)
     p.add_argument("--heading", type=float, nargs="+", default=[180.0],
@@ -23,6 +24,8 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship rao`` with the parsed ``args`` (writes the RAO netCDF, optionally a plot);
+    returns the exit code."""
     from mjship.frequency import solve_rao
     from mjship.rolldamping.equivalent import critical_roll_damping
     from mjship.hydrodb import load_hydrodb, separate_complex_values
@@ -48,6 +51,17 @@ def run(args):
 
 
 def plot_rao(out, path, title=""):
+    """Plot |RAO| of the six DOFs against wave frequency, one curve per speed and heading.
+
+    Parameters
+    ----------
+    out : xarray.Dataset
+        :func:`mjship.frequency.solve_rao` output (complex ``rao`` [m/m, rad/m]).
+    path : str or Path
+        PNG file.
+    title : str
+        Added to the figure title.
+    """
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

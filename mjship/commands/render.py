@@ -6,6 +6,7 @@ from pathlib import Path
 
 
 def add_parser(sub):
+    """Register the ``render`` subcommand on the argparse subparsers ``sub``."""
     from mjship.render import CAMERAS
 
     p = sub.add_parser("render", help="render a simulation record to an MP4 or GIF video")
@@ -27,6 +28,7 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship render`` with the parsed ``args`` (writes the video); returns the exit code."""
     from mjship.io.records import load_record
 
     from mjship.errors import InputError

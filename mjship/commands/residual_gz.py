@@ -1,6 +1,6 @@
 """``mjship residual-gz RECORD.nc --times 9 16 23 [--heel 0:30:1] [--plot gz.png] [--json]``.
 
-Residual stability curves of a flooding run (Vredeveldt & Journee 1993, ch. 5, Fig. 6.3): at each
+Residual stability curves of a flooding run (Vredeveldt & Journee 1993, Fig. 6.3): at each
 chosen instant the floodwater volumes recorded by the flooding plugin are frozen and the GZ curve
 of ship plus water (free surfaces level at every heel) is computed
 (:func:`mjship.flooding.residual.residual_gz`). The ship comes from the record's own ship file.
@@ -16,6 +16,7 @@ from mjship.errors import InputError
 
 
 def add_parser(sub):
+    """Register the ``residual-gz`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("residual-gz", help="residual GZ curves of a flooding record at instants")
     p.add_argument("record", help="netCDF record of a run with the flooding plugin")
     p.add_argument("--times", type=float, nargs="+", required=True, help="instants [s]")
@@ -26,7 +27,22 @@ def add_parser(sub):
 
 
 def curves_from_record(ds, times, heels_rad):
-    """[(time, ResidualGZ)] from a record with out_flooding_<compartment>_volume variables."""
+    """Residual GZ curves at instants of a flooding record.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Record with ``out_flooding_<compartment>_volume`` variables and the ship's TOML.
+    times : list of float
+        Instants [s] within the record.
+    heels_rad : ndarray
+        Heels [rad], positive lifting port.
+
+    Returns
+    -------
+    list of (float, ResidualGZ)
+        Time and curve with the floodwater volumes of that instant frozen.
+    """
     from mjship.flooding.residual import residual_gz
     from mjship.ship import Ship
 
@@ -50,6 +66,8 @@ def curves_from_record(ds, times, heels_rad):
 
 
 def run(args):
+    """Run ``mjship residual-gz`` with the parsed ``args``: print, optionally plot, the curves
+    (returns None: exit code 0)."""
     from mjship.io.records import load_record
 
     try:
@@ -78,7 +96,7 @@ def run(args):
         ax.axhline(0, color="k", lw=0.5)
         ax.set_xlabel("angle of heel [deg]")
         ax.set_ylabel("residual GZ [m]")
-        ax.set_title("cross curves of residual stability (cf. seed 002 Fig. 6.3)")
+        ax.set_title("cross curves of residual stability (cf. Vredeveldt & Journee 1993, Fig. 6.3)")
         ax.legend()
         fig.tight_layout()
         fig.savefig(args.plot, dpi=120)

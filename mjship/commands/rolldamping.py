@@ -8,6 +8,7 @@ import numpy as np
 
 
 def add_parser(sub):
+    """Register the ``rolldamping`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("rolldamping", help="Ikeda roll damping components of a ship (table, plot)")
     p.add_argument("ship", help="ship TOML file")
     p.add_argument("--omega", type=float, default=None,
@@ -25,13 +26,52 @@ def add_parser(sub):
 
 
 def natural_roll_frequency(ship, added_fraction=0.2):
-    """sqrt(C44 / (I44 (1 + added_fraction))): a first estimate when no strip theory is at hand."""
+    """First estimate of the roll natural frequency when no strip theory is at hand.
+
+    Parameters
+    ----------
+    ship : Ship
+        The ship.
+    added_fraction : float
+        Roll added inertia as a fraction of I44.
+
+    Returns
+    -------
+    float
+        sqrt(C44 / (I44 (1 + added_fraction))) [rad/s].
+    """
     from mjship.hydrostatics import stiffness_matrix
     c44 = float(stiffness_matrix(ship)[3, 3])
     return float(np.sqrt(max(c44, 0.0) / (ship.inertia[0, 0] * (1 + added_fraction))))
 
 
 def table(ship, omega, amplitudes_deg, speed=0.0, wave_damping=0.0, nondimensional=False):
+    """Ikeda's roll-damping components of a ship over roll amplitude.
+
+    Parameters
+    ----------
+    ship : Ship
+        The ship (with any ``[[appendages.bilge_keels]]``).
+    omega : float
+        Roll frequency [rad/s].
+    amplitudes_deg : list of float
+        Roll amplitudes [deg].
+    speed : float
+        Ship speed [m/s].
+    wave_damping : float
+        Zero-speed wave damping B_W0 [N m s/rad].
+    nondimensional : bool
+        Components as B_hat = B / (rho V B^2) sqrt(B / 2g).
+
+    Returns
+    -------
+    hull : HullStrips
+        The strips the components were computed on.
+    res : IkedaResult
+        The components.
+    d : dict of ndarray
+        Components by name, one value per amplitude [N m s/rad or -].
+    """
     from mjship.rolldamping.hull import keel_strips, strips_from_ship
     from mjship.rolldamping.ikeda import ikeda
     hull = strips_from_ship(ship)
@@ -42,6 +82,8 @@ def table(ship, omega, amplitudes_deg, speed=0.0, wave_damping=0.0, nondimension
 
 
 def run(args):
+    """Run ``mjship rolldamping`` with the parsed ``args`` (prints the table, optionally plots
+    it); returns the exit code."""
     from mjship.errors import InputError
     from mjship.ship import Ship
 

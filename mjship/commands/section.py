@@ -13,6 +13,7 @@ from mjship.errors import InputError
 
 
 def add_parser(sub):
+    """Register the ``section`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("section", help="2-D section added mass and damping (Lewis or close-fit)")
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument("--circle", type=float, metavar="R", help="semicircle of radius R")
@@ -27,6 +28,18 @@ def add_parser(sub):
 
 
 def read_offsets(path):
+    """Section contours from an offsets file (module docstring).
+
+    Parameters
+    ----------
+    path : str
+        The file: lines ``y z`` [m], a blank line between contours.
+
+    Returns
+    -------
+    list of ndarray (n, 2)
+        Contours (y, z) [m].
+    """
     contours, cur = [], []
     try:
         lines = open(path).read().splitlines()
@@ -49,6 +62,8 @@ def read_offsets(path):
 
 
 def run(args):
+    """Run ``mjship section`` with the parsed ``args`` (prints a table or JSON); returns the
+    exit code."""
     from mjship.strip.section import rectangle_contour, semicircle_contour, solve_section
     if args.circle is not None:
         if args.circle <= 0:

@@ -14,6 +14,7 @@ from mjship.assets_path import asset
 
 
 def add_parser(sub):
+    """Register the ``simulate`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("simulate", help="run a time-domain scenario (default: the built-in one)")
     p.add_argument("scenario", nargs="?", help="scenario TOML (default: built-in)")
     p.add_argument("--out", help="record netCDF (default: <outdir>/run.nc)")
@@ -26,6 +27,8 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship simulate`` with the parsed ``args``; returns the exit code (3 when the run
+    ended on divergence or another event than capsize or sinking)."""
     from mjship.io.records import save_record as save
     from mjship.sim.simulation import Simulation
     from mjship.sim.scenario import Scenario

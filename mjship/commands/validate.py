@@ -3,6 +3,7 @@ from mjship.validate.registry import run_checks, write_report
 
 
 def add_parser(sub):
+    """Register the ``validate`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("validate", help="run comparative physics checks against references")
     p.add_argument("names", nargs="*", help="run only checks whose name contains one of these")
     p.add_argument("--out", default="validate_report", help="report folder (report.md + PNGs)")
@@ -12,6 +13,8 @@ def add_parser(sub):
 
 
 def run(args):
+    """Run ``mjship validate`` with the parsed ``args`` (writes the report); returns 1 when a
+    check fails, else 0."""
     if args.list:
         from mjship.validate.registry import discover
         for name, spec in sorted(discover().items()):

@@ -20,6 +20,7 @@ def _sea_args(p):
 
 
 def add_parser(sub):
+    """Register ``mjship waves`` and its subcommands on the argparse subparsers ``sub``."""
     p = sub.add_parser("waves", help="sea states: spectra, statistics, records, long-term")
     ws = p.add_subparsers(dest="waves_command", metavar="WHAT")
 
@@ -85,6 +86,7 @@ def _spectrum(a):
 
 
 def run_spectrum(a):
+    """Run ``mjship waves spectrum`` with the parsed args ``a``; returns the exit code."""
     from mjship.waves import statistics as st
     spec = _spectrum(a)
     w = np.linspace(1e-3, 3.0, 30001)  # Lee: integrate to ~3 rad/s for ships over 30 m
@@ -105,6 +107,8 @@ def run_spectrum(a):
 
 
 def run_generate(a):
+    """Run ``mjship waves generate`` with the parsed args ``a`` (writes the CSV); returns the exit
+    code."""
     from mjship.waves import sea_from_config
     from mjship.waves.record import write_record
     if a.scenario:
@@ -142,6 +146,7 @@ def run_generate(a):
 
 
 def run_encounter(a):
+    """Run ``mjship waves encounter`` with the parsed args ``a``; returns the exit code."""
     from mjship.waves.encounter import encounter_spectrum, encounter_variance, turning_point
     spec = _spectrum(a)
     beta = np.deg2rad(a.direction)
@@ -170,6 +175,8 @@ def run_encounter(a):
 
 
 def run_polar(a):
+    """Run ``mjship waves polar`` with the parsed args ``a`` (writes the PNG); returns the exit
+    code."""
     from mjship.waves.plots import plot_directional
     from mjship.waves.spreading import Spreading
     spr = None if a.spreading == "none" else Spreading(a.spreading, s=a.spreading_s, n=a.spreading_n)
@@ -179,6 +186,7 @@ def run_polar(a):
 
 
 def run_longterm(a):
+    """Run ``mjship waves longterm`` with the parsed args ``a``; returns the exit code."""
     from mjship.assets_path import asset
     from mjship.waves.longterm import (cell_moments, exceedance_in_time, level_for_probability,
                                        long_term_exceedance, read_scatter)
