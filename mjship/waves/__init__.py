@@ -2,16 +2,21 @@
 
 Main entry points (see each module's docstring for the equations and their sources):
 
-- :func:`sea_from_config` (``[waves]`` scenario table -> :class:`Sea`) and :class:`Sea`
-  (vectorised elevation / velocity / acceleration / dynamic pressure, ramp, frame speed,
+- :mod:`~mjship.waves.config` / :mod:`~mjship.waves.sea`: :func:`sea_from_config`
+  (``[waves]`` scenario table -> :class:`Sea`) and :class:`Sea` (vectorised elevation / velocity / acceleration / dynamic pressure, ramp, frame speed,
   Wheeler stretching, ``to_dataset`` / ``from_dataset``); elevation convention
   eta = sum a cos(k (x cos b + y sin b) - omega t + phase), Capytaine's directions and time sign.
 - :mod:`~mjship.waves.spectra` (Pierson-Moskowitz, Bretschneider/ITTC, JONSWAP, tables; period
-  conversions), :mod:`~mjship.waves.spreading`, :mod:`~mjship.waves.components`.
-- :func:`encounter_frequency`, :func:`encounter_spectrum` (following-sea overlap),
-  :func:`encounter_variance`.
+  conversions: :func:`make_spectrum`, :func:`convert_period`), :mod:`~mjship.waves.spreading`
+  (:class:`Spreading`), :mod:`~mjship.waves.components` (:func:`discretise`,
+  :func:`synthesise_fft`).
+- :mod:`~mjship.waves.dispersion`: :func:`wavenumber`, :func:`phase_velocity`,
+  :func:`group_velocity` (finite and infinite depth).
+- :mod:`~mjship.waves.encounter`: :func:`encounter_frequency`, :func:`encounter_roots`,
+  :func:`encounter_spectrum` (following-sea overlap), :func:`encounter_variance`.
 - :mod:`~mjship.waves.statistics` (moments, periods, Rayleigh amplitudes, extremes, slamming),
-  :mod:`~mjship.waves.groups`, :mod:`~mjship.waves.longterm`, :mod:`~mjship.waves.record`
+  :mod:`~mjship.waves.groups`, :mod:`~mjship.waves.longterm` (:class:`ScatterDiagram`,
+  :func:`read_scatter`, :func:`long_term_exceedance`), :mod:`~mjship.waves.record`
   (CSV records <-> components), :mod:`~mjship.waves.plots`.
 
 Forward speed: ``Sea.frame_speed`` U (or ``frame_speed`` in the ``[waves]`` table, or

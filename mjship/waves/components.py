@@ -21,7 +21,20 @@ def _cdf_table(spectrum, lo, hi, n=20001):
 
 
 def frequency_range(spectrum, q_lo=1e-5, q_hi=1e-3):
-    """[omega_min, omega_max] holding all but q_lo (below) and q_hi (above) of the variance."""
+    """Frequency interval holding all but q_lo (below) and q_hi (above) of the variance.
+
+    Parameters
+    ----------
+    spectrum : Spectrum
+        Spectrum with ``_support()`` and ``__call__``.
+    q_lo, q_hi : float, optional
+        Fractions of m0 left out below and above.
+
+    Returns
+    -------
+    tuple of float
+        (omega_min, omega_max) [rad/s].
+    """
     lo, hi = spectrum._support()
     w, _, cdf = _cdf_table(spectrum, lo, hi)
     total = cdf[-1]
@@ -30,7 +43,32 @@ def frequency_range(spectrum, q_lo=1e-5, q_hi=1e-3):
 
 def discretise(spectrum, n_components, method="equal_energy", rng=None, omega_min=None,
                omega_max=None):
-    """Frequencies [rad/s] and amplitudes [m] of n_components components of ``spectrum``."""
+    """Frequencies and amplitudes of wave components representing a spectrum.
+
+    "equal_energy": one frequency drawn in each of n equal-variance bins of the cumulative
+    spectrum, all amplitudes sqrt(2 m0 / n) (no repetition period, variance exactly m0);
+    "random" / "uniform": n equal bins domega of :func:`frequency_range` (or the given range),
+    the frequency at a random point / the centre of each, a = sqrt(2 S d omega).
+
+    Parameters
+    ----------
+    spectrum : Spectrum
+        Wave spectrum S(omega) [m^2 s/rad].
+    n_components : int
+        Number of components, > 0.
+    method : {"equal_energy", "random", "uniform"}, optional
+        Discretisation.
+    rng : numpy.random.Generator, optional
+        Random generator; default ``numpy.random.default_rng(0)``.
+    omega_min, omega_max : float, optional
+        Frequency range [rad/s]; default the spectrum's support (equal_energy) or
+        :func:`frequency_range`.
+
+    Returns
+    -------
+    omega, amplitude : ndarray, shape (n_components,)
+        Frequencies [rad/s] and amplitudes [m].
+    """
     n = _count(n_components)
     if method not in METHODS:
         raise InputError(f"discretisation must be one of {METHODS}", field="discretisation",
@@ -82,9 +120,28 @@ def synthesise_fft(spectrum, duration, dt, rng=None, random_amplitudes=True):
 
     Frequencies on the grid omega_j = 2 pi j / duration (the record is one period of the sum,
     so its own length is the only repetition); phases uniform; with ``random_amplitudes`` the
-    amplitudes are Rayleigh with E[a^2 / 2] = S d omega (Tucker et al. 1984, Appl. Ocean Res. 6),
-    which makes every sample exactly Gaussian (deterministic amplitudes make it only
-    asymptotically Gaussian). Returns (t, eta); used for Monte Carlo checks of the extremes."""
+    amplitudes are Rayleigh with E[a^2 / 2] = S d omega (Tucker et al. 1984), which makes every
+    sample exactly Gaussian (deterministic amplitudes make it only asymptotically Gaussian).
+    Used for Monte Carlo checks of the extremes.
+
+    Parameters
+    ----------
+    spectrum : callable
+        One-sided wave spectrum S(omega) [m^2 s/rad].
+    duration : float
+        Record length [s].
+    dt : float
+        Sample interval [s]; duration / dt rounded gives the sample count (>= 4).
+    rng : numpy.random.Generator, optional
+        Random generator; default ``numpy.random.default_rng(0)``.
+    random_amplitudes : bool, optional
+        Rayleigh (True) or deterministic sqrt(2 S d omega) (False) amplitudes.
+
+    Returns
+    -------
+    t, eta : ndarray
+        Times [s] starting at 0 and elevations [m].
+    """
     rng = np.random.default_rng(0) if rng is None else rng
     n = int(round(float(duration) / float(dt)))
     if n < 4:

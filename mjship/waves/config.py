@@ -59,8 +59,28 @@ def _num(table, key, file, default=None, positive=False, required=False):
 
 
 def sea_from_config(table, file=None):
-    """Sea from a ``[waves]`` table (dict). ``file``: the scenario path, for messages and for
-    relative record / spectrum-table paths. Returns None for ``type = "calm"``."""
+    """Build a :class:`~mjship.waves.sea.Sea` from a scenario's ``[waves]`` table.
+
+    Keys and defaults are listed in the module docstring; ``type`` defaults to "irregular" when
+    ``hs`` is given, else "regular".
+
+    Parameters
+    ----------
+    table : dict or None
+        The ``[waves]`` table.
+    file : str or Path, optional
+        Scenario path, for error messages and for relative record / spectrum-table paths.
+
+    Returns
+    -------
+    Sea or None
+        None for a missing table or ``type = "calm"``.
+
+    Raises
+    ------
+    InputError
+        For an unknown type or key or an invalid value (naming the scenario file).
+    """
     if table is None:
         return None
     if not isinstance(table, dict):

@@ -14,7 +14,25 @@ from mjship.errors import InputError
 
 
 def check_depth(depth, field="depth"):
-    """Return depth as a float (inf for deep water); depth <= 0 or NaN raises InputError."""
+    """Validate a water depth.
+
+    Parameters
+    ----------
+    depth : float, str or None
+        Depth [m] > 0; None, inf, "inf", "infinite" or "deep" for deep water.
+    field : str, optional
+        Field name for the error message.
+
+    Returns
+    -------
+    float
+        Depth [m], inf for deep water.
+
+    Raises
+    ------
+    InputError
+        For depth <= 0, NaN or a non-number.
+    """
     if depth is None:
         return np.inf
     if isinstance(depth, str) and depth.strip().lower() in ("inf", "infinite", "deep"):
@@ -29,10 +47,24 @@ def check_depth(depth, field="depth"):
 
 
 def wavenumber(omega, depth=np.inf, g=G):
-    """Wavenumber k [rad/m] of Airy waves of angular frequency omega [rad/s] (array or scalar).
+    """Wavenumber of Airy waves from omega^2 = g k tanh(k h).
 
-    omega must be >= 0 (k(0) = 0). Residual |omega^2 - g k tanh(kh)| / omega^2 is at the level
-    of the double-precision rounding (tested).
+    The residual |omega^2 - g k tanh(kh)| / omega^2 is at the level of double-precision
+    rounding (tested).
+
+    Parameters
+    ----------
+    omega : float or array_like
+        Angular frequency [rad/s], finite and >= 0 (k(0) = 0).
+    depth : float, optional
+        Water depth [m]; inf for deep water (k = omega^2 / g).
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        k [rad/m], the shape of ``omega``.
     """
     h = check_depth(depth)
     w = np.asarray(omega, dtype=float)
@@ -54,14 +86,44 @@ def wavenumber(omega, depth=np.inf, g=G):
 
 
 def omega_from_k(k, depth=np.inf, g=G):
-    """Angular frequency of Airy waves of wavenumber k."""
+    """Angular frequency of Airy waves of a given wavenumber, omega = sqrt(g k tanh(k h)).
+
+    Parameters
+    ----------
+    k : float or array_like
+        Wavenumber [rad/m], >= 0.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        omega [rad/s].
+    """
     h = check_depth(depth)
     k = np.asarray(k, dtype=float)
     return np.sqrt(g * k * (np.tanh(k * h) if np.isfinite(h) else 1.0))
 
 
 def phase_velocity(omega, depth=np.inf, g=G):
-    """c = omega / k; the shallow-water limit sqrt(g h) at omega = 0."""
+    """Phase velocity c = omega / k; the shallow-water limit sqrt(g h) at omega = 0.
+
+    Parameters
+    ----------
+    omega : float or array_like
+        Angular frequency [rad/s], >= 0.
+    depth : float, optional
+        Water depth [m]; inf for deep water (c = g / omega, inf at omega = 0).
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        c [m/s].
+    """
     h = check_depth(depth)
     w = np.asarray(omega, dtype=float)
     k = wavenumber(w, h, g)
@@ -72,7 +134,22 @@ def phase_velocity(omega, depth=np.inf, g=G):
 
 
 def group_velocity(omega, depth=np.inf, g=G):
-    """c_g = d omega / d k = c/2 (1 + 2 k h / sinh(2 k h)); deep water g / (2 omega)."""
+    """Group velocity c_g = d omega / d k = c/2 (1 + 2 k h / sinh(2 k h)).
+
+    Parameters
+    ----------
+    omega : float or array_like
+        Angular frequency [rad/s], >= 0.
+    depth : float, optional
+        Water depth [m]; inf for deep water (c_g = g / (2 omega)).
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        c_g [m/s].
+    """
     h = check_depth(depth)
     w = np.asarray(omega, dtype=float)
     c = phase_velocity(w, h, g)

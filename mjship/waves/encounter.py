@@ -14,7 +14,27 @@ from mjship.waves.dispersion import check_depth, group_velocity, wavenumber
 
 
 def encounter_frequency(omega, U, beta, depth=np.inf, g=G):
-    """omega_e = omega - k U cos(beta) (signed; take abs for the apparent frequency)."""
+    """Encounter frequency omega_e = omega - k(omega) U cos(beta).
+
+    Parameters
+    ----------
+    omega : float or array_like
+        Wave frequency [rad/s], >= 0.
+    U : float
+        Ship speed along +x (earth frame, x along the mean course) [m/s].
+    beta : float
+        Wave direction of travel [rad]: 0 towards +x (following seas), pi head seas.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        omega_e [rad/s], signed (negative when the ship overtakes the waves); take abs for the
+        apparent frequency.
+    """
     omega = np.asarray(omega, dtype=float)
     return omega - wavenumber(omega, depth, g) * U * np.cos(beta)
 
@@ -58,7 +78,30 @@ def _invert(fun, target, lo, hi, increasing):
 
 
 def encounter_roots(omega_e, U, beta, depth=np.inf, g=G):
-    """Wave frequencies omega_i (n, 3; NaN where absent) with |omega_e(omega_i)| = omega_e."""
+    """Wave frequencies seen at a given encounter frequency.
+
+    Solves |omega_e(omega_i)| = omega_e: one root in head and beam seas, up to three in
+    following and quartering seas (two below the turning point, one where the ship overtakes
+    the waves).
+
+    Parameters
+    ----------
+    omega_e : float or array_like
+        Apparent encounter frequency [rad/s], >= 0.
+    U : float
+        Ship speed along +x (earth frame, x along the mean course) [m/s].
+    beta : float
+        Wave direction of travel [rad]: 0 towards +x (following seas), pi head seas.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        Roots omega_i [rad/s] for the n values of ``omega_e``; NaN where a root is absent.
+    """
     we = np.atleast_1d(np.asarray(omega_e, dtype=float))
     fe = lambda w: encounter_frequency(w, U, beta, depth, g)
     out = np.full((we.size, 3), np.nan)
@@ -94,10 +137,32 @@ def _upper(fe, target, increasing, start=1.0):
 
 
 def encounter_spectrum(omega_e, spectrum, U, beta, depth=np.inf, g=G):
-    """S_e(omega_e) [m^2 s/rad] on omega_e >= 0 for a long-crested sea from direction beta.
+    """Encounter spectrum S_e(omega_e) of a long-crested sea.
 
-    ``spectrum``: callable S(omega). Sums the (up to three) roots with the Jacobian
-    |1 - U cos(beta) / c_g|; the density is infinite exactly at the turning frequency."""
+    Sums S(omega_i) / |1 - U cos(beta) / c_g(omega_i)| over the (up to three) roots of
+    :func:`encounter_roots`, so that the variance is conserved; the density is infinite
+    exactly at the turning frequency.
+
+    Parameters
+    ----------
+    omega_e : float or array_like
+        Apparent encounter frequency [rad/s], >= 0.
+    spectrum : callable
+        One-sided wave spectrum S(omega) [m^2 s/rad] taking an array of omega [rad/s].
+    U : float
+        Ship speed along +x (earth frame, x along the mean course) [m/s].
+    beta : float
+        Wave direction of travel [rad]: 0 towards +x (following seas), pi head seas.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray
+        S_e [m^2 s/rad] on ``omega_e`` (1-D).
+    """
     we = np.atleast_1d(np.asarray(omega_e, dtype=float))
     roots = encounter_roots(we, U, beta, depth, g)
     valid = np.isfinite(roots)
@@ -110,8 +175,35 @@ def encounter_spectrum(omega_e, spectrum, U, beta, depth=np.inf, g=G):
 
 def encounter_spectrum_directional(omega_e, spectrum, spreading, U, beta0, depth=np.inf, g=G,
                                    n_directions=181):
-    """Short-crested version: S_e = integral over theta of D(theta - beta0) S_e(omega_e; theta)
-    (trapezoid in theta over the spreading's support)."""
+    """Encounter spectrum of a short-crested sea.
+
+    S_e(omega_e) = integral D(theta) S_e(omega_e; beta0 + theta) d theta, trapezoid rule over
+    the spreading's support with D renormalised to unit integral.
+
+    Parameters
+    ----------
+    omega_e : float or array_like
+        Apparent encounter frequency [rad/s], >= 0.
+    spectrum : callable
+        One-sided wave spectrum S(omega) [m^2 s/rad].
+    spreading : Spreading
+        Directional spreading D(theta) [1/rad] with ``half_width`` [rad].
+    U : float
+        Ship speed along +x [m/s].
+    beta0 : float
+        Mean wave direction of travel [rad] (0 following, pi head seas).
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+    n_directions : int, optional
+        Number of directions in the quadrature.
+
+    Returns
+    -------
+    ndarray
+        S_e [m^2 s/rad] on ``omega_e``.
+    """
     th = np.linspace(-spreading.half_width, spreading.half_width, n_directions)
     w = spreading(th)
     w = w / np.trapezoid(w, th)
@@ -120,7 +212,25 @@ def encounter_spectrum_directional(omega_e, spectrum, spreading, U, beta0, depth
 
 
 def turning_point(U, beta, depth=np.inf, g=G):
-    """(omega, omega_e) where d omega_e / d omega = 0 (following/quartering seas), else None."""
+    """Turning point of omega_e(omega), where d omega_e / d omega = 0 (c_g = U cos beta).
+
+    Parameters
+    ----------
+    U : float
+        Ship speed along +x (earth frame, x along the mean course) [m/s].
+    beta : float
+        Wave direction of travel [rad]: 0 towards +x (following seas), pi head seas.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    tuple of float or None
+        (omega, omega_e) [rad/s] in following or quartering seas with U cos(beta) below the
+        shallow-water wave speed; None otherwise (omega_e monotonic).
+    """
     br = _branches(U, beta, depth, g)
     if len(br) == 1:
         return None
@@ -138,12 +248,34 @@ def _panels(a, b, n_panels, order=8):
 
 
 def encounter_variance(spectrum, U, beta, depth=np.inf, g=G, n_panels=400):
-    """Integral of S_e(omega_e) over omega_e >= 0 by composite Gauss-Legendre quadrature.
+    """Variance of the encounter spectrum, integral of S_e over omega_e >= 0.
 
-    Below the turning frequency w_t the density has a 1/sqrt(w_t - omega_e) singularity: the
-    substitution omega_e = w_t (1 - s^2) makes the integrand smooth there; above it (one root
-    only) panels cover [w_t, w_t + 20] rad/s and omega_e = w_t + 20 + s / (1 - s) maps the rest
-    onto [0, 1)."""
+    Composite Gauss-Legendre quadrature. Below the turning frequency w_t the density has a
+    1/sqrt(w_t - omega_e) singularity: the substitution omega_e = w_t (1 - s^2) makes the
+    integrand smooth there; above it panels cover [w_t, w_t + 20] rad/s and
+    omega_e = w_t + 20 + s / (1 - s) maps the rest onto [0, 1). Equals m0 of the wave
+    spectrum up to quadrature error.
+
+    Parameters
+    ----------
+    spectrum : callable
+        One-sided wave spectrum S(omega) [m^2 s/rad].
+    U : float
+        Ship speed along +x (earth frame, x along the mean course) [m/s].
+    beta : float
+        Wave direction of travel [rad]: 0 towards +x (following seas), pi head seas.
+    depth : float, optional
+        Water depth [m]; inf for deep water.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+    n_panels : int, optional
+        Number of 8-point panels on each finite range.
+
+    Returns
+    -------
+    float
+        Variance [m^2].
+    """
     tp = turning_point(U, beta, depth, g)
     total = 0.0
     wt = 0.0

@@ -17,7 +17,21 @@ from mjship.waves.spectra import convert_period, make_spectrum
 
 @dataclass
 class ScatterDiagram:
-    """hs (n,) and period (m,) class midpoints, counts (n, m) >= 0, period kind tp/tz/t1."""
+    """Wave scatter diagram: occurrences of (Hs, period) classes.
+
+    Parameters
+    ----------
+    hs : array_like, shape (n,)
+        Hs class midpoints [m], positive and increasing.
+    period : array_like, shape (m,)
+        Period class midpoints [s], positive and increasing.
+    counts : array_like, shape (n, m)
+        Occurrences (any scale), finite, >= 0, not all zero.
+    kind : {"tz", "tp", "t1"}, optional
+        Which characteristic period ``period`` holds.
+    source : str, optional
+        File name, for error messages.
+    """
 
     hs: np.ndarray
     period: np.ndarray
@@ -50,11 +64,27 @@ class ScatterDiagram:
 
     @property
     def probability(self):
+        """Occurrence probability of each cell, counts / counts.sum(), shape (n_hs, n_period)."""
         return self.counts / self.counts.sum()
 
 
 def read_scatter(path):
-    """Read a scatter CSV (see assets/waves/north_atlantic_iacs34_rev2.csv for the format)."""
+    """Read a scatter diagram from CSV.
+
+    Format (as assets/waves/north_atlantic_iacs34_rev2.csv): ``#`` comment lines, a header row
+    whose first cell ends in the period kind after a backslash or ``/`` (e.g. ``hs/tz``;
+    default tz) followed by the period class midpoints [s], then one row per Hs class: Hs [m]
+    and the occurrences.
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV file.
+
+    Returns
+    -------
+    ScatterDiagram
+    """
     path = Path(path)
     if not path.is_file():
         raise InputError("scatter diagram not found", file=str(path), field="file",
@@ -78,10 +108,31 @@ def read_scatter(path):
 
 
 def cell_moments(scatter, rao=None, spectrum="jonswap", gamma=3.3, omega=None):
-    """(m0, m2) arrays (n_hs, n_period) of the response in each cell.
+    """Response moments m0 and m2 in every cell of a scatter diagram.
 
-    rao: callable omega -> |H(omega)| (default 1). Moments by trapezoid on ``omega`` (default
-    0.05 .. 5 rad/s, 2000 points; the truncation loses < 1e-3 of m0 for Tp > 4 s)."""
+    Each cell's sea state is the named spectrum with its Hs and the cell period converted to Tp
+    ("pm" uses the two-parameter Bretschneider form); moments by trapezoid rule on ``omega``.
+
+    Parameters
+    ----------
+    scatter : ScatterDiagram
+        Occurrence table of the sea states.
+    rao : callable, optional
+        omega [rad/s] -> response amplitude operator H(omega) (complex or magnitude) [unit/m];
+        default 1 (the wave elevation itself).
+    spectrum : str, optional
+        Spectral family for :func:`~mjship.waves.spectra.make_spectrum`.
+    gamma : float, optional
+        JONSWAP peak enhancement.
+    omega : array_like, optional
+        Frequency grid [rad/s]; default 0.05 .. 5 rad/s, 2000 points (the truncation loses
+        < 1e-3 of m0 for Tp > 4 s).
+
+    Returns
+    -------
+    m0, m2 : ndarray, shape (n_hs, n_period)
+        [unit^2] and [unit^2 rad^2/s^2]; zero in empty cells.
+    """
     w = np.linspace(0.05, 5.0, 2000) if omega is None else np.asarray(omega, dtype=float)
     h2 = np.ones_like(w) if rao is None else np.abs(np.asarray(rao(w), dtype=complex)) ** 2
     m0 = np.zeros(scatter.counts.shape)
@@ -100,7 +151,28 @@ def cell_moments(scatter, rao=None, spectrum="jonswap", gamma=3.3, omega=None):
 
 
 def long_term_exceedance(scatter, levels, m0=None, m2=None, **kw):
-    """Q(x): probability that a random response amplitude exceeds each level (module doc)."""
+    """Long-term probability that a random response amplitude exceeds each level.
+
+    Q(x) = sum_ij p_ij nu_ij exp(-x^2 / (2 m0_ij)) / sum_ij p_ij nu_ij, with nu = sqrt(m2/m0)/(2 pi)
+    the zero up-crossing rate: a cycle-weighted mixture of Rayleigh laws (Ochi 1978; Lee 1976).
+
+    Parameters
+    ----------
+    scatter : ScatterDiagram
+        Occurrence table of the sea states.
+    levels : float or array_like
+        Amplitude levels x [unit].
+    m0, m2 : ndarray, optional
+        Response moments per cell (n_hs, n_period) from :func:`cell_moments`; computed from
+        ``kw`` when omitted.
+    **kw
+        Passed to :func:`cell_moments` (``rao``, ``spectrum``, ``gamma``, ``omega``).
+
+    Returns
+    -------
+    ndarray
+        Q(x) [-], one value per level.
+    """
     if m0 is None:
         m0, m2 = cell_moments(scatter, **kw)
     p = scatter.probability
@@ -114,7 +186,29 @@ def long_term_exceedance(scatter, levels, m0=None, m2=None, **kw):
 
 
 def exceedance_in_time(scatter, levels, duration, m0=None, m2=None, **kw):
-    """P_D(x): probability that the level is exceeded at least once in ``duration`` seconds."""
+    """Probability that a level is exceeded at least once in an exposure time.
+
+    P_D(x) = 1 - exp(-D sum_ij p_ij nu_ij exp(-x^2 / (2 m0_ij))) (Poisson up-crossings).
+
+    Parameters
+    ----------
+    scatter : ScatterDiagram
+        Occurrence table of the sea states.
+    levels : float or array_like
+        Amplitude levels x [unit].
+    duration : float
+        Exposure time D [s].
+    m0, m2 : ndarray, optional
+        Response moments per cell (n_hs, n_period) from :func:`cell_moments`; computed from
+        ``kw`` when omitted.
+    **kw
+        Passed to :func:`cell_moments` (``rao``, ``spectrum``, ``gamma``, ``omega``).
+
+    Returns
+    -------
+    ndarray
+        P_D(x) [-], one value per level.
+    """
     if m0 is None:
         m0, m2 = cell_moments(scatter, **kw)
     p = scatter.probability
@@ -126,7 +220,25 @@ def exceedance_in_time(scatter, levels, duration, m0=None, m2=None, **kw):
 
 
 def level_for_probability(scatter, q, m0=None, m2=None, **kw):
-    """The level x with Q(x) = q (e.g. q = 1e-8, the classical lifetime design level)."""
+    """Amplitude level x with long-term exceedance Q(x) = q.
+
+    Parameters
+    ----------
+    scatter : ScatterDiagram
+        Occurrence table of the sea states.
+    q : float
+        Probability in (0, 1), e.g. 1e-8, the classical lifetime design level.
+    m0, m2 : ndarray, optional
+        Response moments per cell (n_hs, n_period) from :func:`cell_moments`; computed from
+        ``kw`` when omitted.
+    **kw
+        Passed to :func:`cell_moments` (``rao``, ``spectrum``, ``gamma``, ``omega``).
+
+    Returns
+    -------
+    float
+        x [unit].
+    """
     if m0 is None:
         m0, m2 = cell_moments(scatter, **kw)
     if not 0 < q < 1:

@@ -13,7 +13,26 @@ def _plt():
 
 
 def plot_spectra(spectra, path, omega=None, labels=None, title="Wave spectra"):
-    """S(omega) of one or more spectra (callables) into a PNG."""
+    """Plot S(omega) of one or more spectra into a PNG.
+
+    Parameters
+    ----------
+    spectra : callable or list of callable
+        Spectra S(omega) [m^2 s/rad].
+    path : str or Path
+        Output image file.
+    omega : array_like, optional
+        Frequencies [rad/s]; default 0.05 .. 3 rad/s.
+    labels : list of str, optional
+        Legend entries; default each spectrum's ``name``.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     plt = _plt()
     spectra = spectra if isinstance(spectra, (list, tuple)) else [spectra]
     w = np.linspace(0.05, 3.0, 600) if omega is None else np.asarray(omega)
@@ -33,6 +52,24 @@ def plot_spectra(spectra, path, omega=None, labels=None, title="Wave spectra"):
 
 
 def plot_time_series(t, eta, path, title="Wave elevation", ylabel="eta [m]"):
+    """Plot a time series (e.g. the wave elevation) into a PNG.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s].
+    eta : array_like
+        Values on ``t`` (elevation [m] by default).
+    path : str or Path
+        Output image file.
+    title, ylabel : str, optional
+        Axes title and y label.
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     plt = _plt()
     fig, ax = plt.subplots(figsize=(8, 3))
     ax.plot(t, eta, lw=0.7)
@@ -49,7 +86,30 @@ def plot_time_series(t, eta, path, title="Wave elevation", ylabel="eta [m]"):
 
 def plot_directional(spectrum, spreading, mean_direction, path, omega_max=2.0,
                      title="Directional spectrum S(omega) D(theta)"):
-    """Polar plot: radius omega, angle = direction the waves travel towards (0 = +x)."""
+    """Polar plot of the directional spectrum S(omega) D(theta - mean_direction) into a PNG.
+
+    Radius omega, angle the direction the waves travel towards (0 = +x, earth frame).
+
+    Parameters
+    ----------
+    spectrum : callable
+        Spectrum S(omega) [m^2 s/rad].
+    spreading : Spreading or None
+        Spreading D [1/rad]; None draws a narrow Gaussian (0.02 rad) for a long-crested sea.
+    mean_direction : float
+        Mean direction of travel [rad] (pi = head seas).
+    path : str or Path
+        Output image file.
+    omega_max : float, optional
+        Largest plotted frequency [rad/s].
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
     plt = _plt()
     w = np.linspace(0.02, omega_max, 160)
     th = np.linspace(-np.pi, np.pi, 361)

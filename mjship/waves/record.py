@@ -18,7 +18,20 @@ from mjship.errors import InputError
 
 
 def read_record(path, time_column=0, elevation_column=1):
-    """(t, eta) arrays from a CSV file; checks uniform sampling and finite values."""
+    """Read an elevation record from CSV (format in the module docstring).
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV file; ``;`` also separates columns.
+    time_column, elevation_column : int, optional
+        Zero-based column indices of time [s] and elevation [m].
+
+    Returns
+    -------
+    t, eta : ndarray
+        Times [s] (uniform, checked) and elevations [m], at least 4 samples.
+    """
     path = Path(path)
     if not path.is_file():
         raise InputError("elevation record not found", file=str(path), field="file",
@@ -46,6 +59,26 @@ def read_record(path, time_column=0, elevation_column=1):
 
 
 def check_record(t, eta, file=None):
+    """Check that a record is finite and uniformly sampled (relative tolerance 1e-6 on dt).
+
+    Parameters
+    ----------
+    t : ndarray
+        Times [s], strictly increasing.
+    eta : ndarray
+        Elevations [m].
+    file : str, optional
+        Source file, for error messages.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    InputError
+        For NaN/inf, non-increasing or non-uniform times.
+    """
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(eta))):
         raise InputError("record holds NaN or inf", file=file, field="elevation", value="NaN")
     dt = np.diff(t)
@@ -58,7 +91,23 @@ def check_record(t, eta, file=None):
 
 
 def record_components(t, eta):
-    """(omega, amplitude, phase, mean) of the FFT components of a uniformly sampled record."""
+    """Wave components of a uniformly sampled record by FFT (see the module docstring).
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s], uniformly sampled.
+    eta : array_like
+        Elevations [m].
+
+    Returns
+    -------
+    omega, amplitude, phase : ndarray
+        Component frequencies [rad/s], amplitudes [m] and phases [rad] for
+        eta = mean + sum a_j cos(-omega_j t + phi_j); components of zero amplitude are dropped.
+    mean : float
+        Removed mean elevation [m].
+    """
     t = np.asarray(t, dtype=float)
     eta = np.asarray(eta, dtype=float)
     check_record(t, eta)
@@ -77,7 +126,23 @@ def record_components(t, eta):
 
 
 def write_record(path, t, eta, comment=""):
-    """Write (t, eta) as a CSV with a comment header."""
+    """Write an elevation record as CSV with a comment header and a ``time_s,elevation_m`` row.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file (overwritten).
+    t : array_like
+        Times [s].
+    eta : array_like
+        Elevations [m].
+    comment : str, optional
+        Text written as ``#`` lines (one per line of ``comment``).
+
+    Returns
+    -------
+    None
+    """
     lines = [f"# {c}" for c in comment.splitlines() if c] + ["time_s,elevation_m"]
     lines += [f"{a:.6f},{b:.9g}" for a, b in zip(np.asarray(t), np.asarray(eta))]
     Path(path).write_text("\n".join(lines) + "\n")

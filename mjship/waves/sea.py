@@ -74,8 +74,15 @@ class Sea:
 
     # -- derived arrays -------------------------------------------------------------------
     def refresh(self):
-        """Recompute the derived arrays after the component arrays (direction, k, amplitude,
-        omega, depth) were changed in place; phase changes need no refresh."""
+        """Recompute the derived arrays after the component arrays changed in place.
+
+        Call it after editing ``direction``, ``k``, ``amplitude``, ``omega`` or ``depth``; phase
+        changes need no refresh.
+
+        Returns
+        -------
+        None
+        """
         cb, sb = np.cos(self.direction), np.sin(self.direction)
         self._kxy = np.stack([self.k * cb, self.k * sb])  # (2, n)
         self._cb, self._sb = cb, sb
@@ -86,22 +93,22 @@ class Sea:
 
     @property
     def n_components(self):
-        """Number of components."""
+        """Number of wave components (int)."""
         return self.amplitude.size
 
     @property
     def m0(self):
-        """Variance of the elevation, sum a^2 / 2."""
+        """Variance of the elevation, sum a^2 / 2 [m^2]."""
         return float(np.sum(self.amplitude ** 2) / 2)
 
     @property
     def hs(self):
-        """Significant wave height 4 sqrt(m0)."""
+        """Significant wave height 4 sqrt(m0) [m]."""
         return 4 * np.sqrt(self.m0)
 
     @property
     def encounter_omega(self):
-        """omega_e = omega - k U cos b of each component in the frame moving with frame_speed."""
+        """Encounter frequency omega - k U cos(direction) per component [rad/s], U = frame_speed."""
         return self.omega - self.k * self.frame_speed * self._cb
 
     def with_frame_speed(self, speed):

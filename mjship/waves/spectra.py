@@ -28,7 +28,12 @@ def _positive(value, field):
 
 
 class Spectrum:
-    """Base of the parametric spectra: ``S(omega)`` via ``__call__``; moments by quadrature."""
+    """Base of the parametric spectra: ``S(omega)`` via ``__call__``; moments by quadrature.
+
+    Calling an instance with omega [rad/s] (scalar or array) returns the one-sided density
+    S(omega) [m^2 s/rad], zero for omega <= 0. Subclasses set ``hs`` [m] and ``tp`` [s] and
+    define ``_density``.
+    """
 
     name = "spectrum"
     hs: float
@@ -43,6 +48,7 @@ class Spectrum:
 
     @property
     def wp(self):
+        """Peak frequency omega_p = 2 pi / Tp [rad/s]."""
         return 2 * np.pi / self.tp
 
     def _support(self):
@@ -50,10 +56,30 @@ class Spectrum:
         return 0.25 * self.wp, 40.0 * self.wp
 
     def moment(self, n, omega_max=None, omega_min=0.0):
-        """m_n = integral omega^n S d omega over [omega_min, omega_max] (default: all).
+        """Spectral moment m_n = integral omega^n S(omega) d omega over [omega_min, omega_max].
 
-        m_n for n >= 4 diverges for the w^-5 tail: pass omega_max (Lee 1976 suggests 3 rad/s for
-        ships longer than 30 m)."""
+        m_n for n >= 4 diverges for the omega^-5 tail: pass omega_max (Lee 1976 suggests 3 rad/s
+        for ships longer than 30 m).
+
+        Parameters
+        ----------
+        n : int or float
+            Order of the moment.
+        omega_max : float, optional
+            Upper integration limit [rad/s]; None integrates to infinity (needs n < 4).
+        omega_min : float, optional
+            Lower integration limit [rad/s], default 0.
+
+        Returns
+        -------
+        float
+            m_n [m^2 (rad/s)^n].
+
+        Raises
+        ------
+        InputError
+            If n >= 4 and omega_max is None.
+        """
         lo, hi = self._support()
         lo = max(lo, omega_min)
         if omega_max is None:
@@ -73,22 +99,42 @@ class Spectrum:
 
     @property
     def m0(self):
+        """Zeroth moment m0 = Hs^2 / 16 [m^2] (exact for the normalised parametric forms)."""
         return self.hs ** 2 / 16.0
 
     @property
     def t1(self):
+        """Mean period T1 = 2 pi m0 / m1 [s]."""
         return 2 * np.pi * self.moment(0) / self.moment(1)
 
     @property
     def tz(self):
+        """Mean zero-upcrossing period Tz = 2 pi sqrt(m0 / m2) [s]."""
         return 2 * np.pi * np.sqrt(self.moment(0) / self.moment(2))
 
     def describe(self):
+        """Summary of the spectrum for reports.
+
+        Returns
+        -------
+        dict
+            ``spectrum`` (name), ``hs`` [m], ``tp``, ``t1``, ``tz`` [s].
+        """
         return {"spectrum": self.name, "hs": self.hs, "tp": self.tp, "t1": self.t1, "tz": self.tz}
 
 
 class Bretschneider(Spectrum):
-    """Two-parameter Bretschneider / ITTC spectrum (Lee 1976 eq 16), Hs [m], Tp [s]."""
+    """Two-parameter Bretschneider / ITTC spectrum (Lee 1976 eq. 16; ITTC 1978).
+
+    S(omega) = c1 omega^-5 exp(-c2 omega^-4), c1 = 5/16 Hs^2 omega_p^4, c2 = 5/4 omega_p^4.
+
+    Parameters
+    ----------
+    hs : float
+        Significant wave height [m].
+    tp : float
+        Peak period [s].
+    """
 
     name = "bretschneider"
 
@@ -102,15 +148,45 @@ class Bretschneider(Spectrum):
         return self.c1 * w ** -5 * np.exp(-self.c2 * w ** -4)
 
     def moment(self, n, omega_max=None, omega_min=0.0):
+        """Spectral moment m_n, in closed form when the whole axis is integrated.
+
+        m_n = c1/4 c2^((n-4)/4) Gamma(1 - n/4) for n < 4 over [0, inf); otherwise by quadrature
+        as :meth:`Spectrum.moment`.
+
+        Parameters
+        ----------
+        n : int or float
+            Order of the moment.
+        omega_max : float, optional
+            Upper integration limit [rad/s]; None for infinity.
+        omega_min : float, optional
+            Lower integration limit [rad/s], default 0.
+
+        Returns
+        -------
+        float
+            m_n [m^2 (rad/s)^n].
+        """
         if omega_max is None and omega_min == 0.0 and n < 4:
             return self.c1 / 4 * self.c2 ** ((n - 4) / 4) * special.gamma(1 - n / 4)
         return super().moment(n, omega_max, omega_min)
 
 
 class PiersonMoskowitz(Bretschneider):
-    """Pierson-Moskowitz (Lee 1976 eq 16): S = 0.78 w^-5 exp(-3.12 / (Hs^2 w^4)).
+    """Pierson-Moskowitz spectrum (Pierson & Moskowitz 1964; Lee 1976 eq. 16).
 
-    One parameter: give hs, or tp (the other follows: wp = (4/5 C2)^(1/4), C2 = 4 alpha g^2/Hs^2).
+    S = 0.78 omega^-5 exp(-3.12 / (Hs^2 omega^4)), i.e. Phillips constant alpha = 0.0081.
+    One parameter: give hs or tp, the other follows from omega_p = (4/5 C2)^(1/4),
+    C2 = 4 alpha g^2 / Hs^2.
+
+    Parameters
+    ----------
+    hs : float, optional
+        Significant wave height [m].
+    tp : float, optional
+        Peak period [s]. Exactly one of ``hs`` and ``tp`` must be given.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
     """
 
     name = "pierson_moskowitz"
@@ -132,10 +208,22 @@ class PiersonMoskowitz(Bretschneider):
 
 
 class Jonswap(Spectrum):
-    """JONSWAP spectrum (Hasselmann et al. 1973) normalised to m0 = Hs^2/16.
+    """JONSWAP spectrum (Hasselmann et al. 1973) normalised to m0 = Hs^2/16 exactly.
 
-    gamma: peak enhancement (1 <= gamma <= 20 here; 3.3 the JONSWAP mean), sigma_a, sigma_b:
-    peak widths below / above wp (0.07, 0.09)."""
+    Bretschneider shape times gamma^r, r = exp(-(omega - omega_p)^2 / (2 sigma^2 omega_p^2)),
+    scaled so that its zeroth moment is Hs^2/16.
+
+    Parameters
+    ----------
+    hs : float
+        Significant wave height [m].
+    tp : float
+        Peak period [s].
+    gamma : float, optional
+        Peak enhancement factor, 1 <= gamma <= 20 (3.3 the JONSWAP mean).
+    sigma_a, sigma_b : float, optional
+        Peak widths below / above omega_p (0.07, 0.09).
+    """
 
     name = "jonswap"
 
@@ -176,8 +264,20 @@ def _jonswap_shape_m0(gamma, sigma_a, sigma_b):
 
 
 class TabulatedSpectrum(Spectrum):
-    """User spectrum from a table (omega strictly increasing, S >= 0), linear in between,
-    zero outside. Hs = 4 sqrt(m0) and Tp (the table's peak) follow from the table."""
+    """User spectrum from a table, linear in between the rows and zero outside.
+
+    Hs = 4 sqrt(m0) (trapezoidal m0) and Tp (the period of the table's peak) follow from the
+    table.
+
+    Parameters
+    ----------
+    omega : array_like
+        Frequencies [rad/s], >= 0 and strictly increasing, at least 3 rows.
+    density : array_like
+        S(omega) [m^2 s/rad], >= 0 and not all zero, same length as ``omega``.
+    file : str, optional
+        Source file name, only used in error messages.
+    """
 
     name = "table"
 
@@ -212,6 +312,22 @@ class TabulatedSpectrum(Spectrum):
 
     def moment(self, n, omega_max=None, omega_min=0.0):
         # exact for the piecewise-linear table on its own knots (plus the cut points)
+        """Spectral moment m_n of the piecewise-linear table, exact by Gauss-Legendre per segment.
+
+        Parameters
+        ----------
+        n : int
+            Order of the moment.
+        omega_max : float, optional
+            Upper limit [rad/s]; None (or beyond the table) stops at the last row.
+        omega_min : float, optional
+            Lower limit [rad/s], default 0 (the first row if larger).
+
+        Returns
+        -------
+        float
+            m_n [m^2 (rad/s)^n].
+        """
         hi = self.omega_table[-1] if omega_max is None else min(float(omega_max), self.omega_table[-1])
         lo = max(omega_min, self.omega_table[0])
         w = self.omega_table[(self.omega_table > lo) & (self.omega_table < hi)]
@@ -224,6 +340,7 @@ class TabulatedSpectrum(Spectrum):
 
     @property
     def m0(self):
+        """Zeroth moment of the piecewise-linear table [m^2]."""
         return self.moment(0)
 
 
@@ -237,7 +354,27 @@ TZ_OVER_TP_BRETSCHNEIDER = (1.25 * np.pi) ** -0.25
 
 
 def period_ratios(name="jonswap", gamma=3.3, sigma_a=0.07, sigma_b=0.09):
-    """(T1/Tp, Tz/Tp) of a spectral family (independent of Hs)."""
+    """Mean-period ratios of a spectral family (independent of Hs).
+
+    Parameters
+    ----------
+    name : str, optional
+        Family: "jonswap", "pm", "bretschneider", "ittc", ... (case-insensitive).
+    gamma : float, optional
+        JONSWAP peak enhancement; gamma = 1 gives the Bretschneider ratios.
+    sigma_a, sigma_b : float, optional
+        JONSWAP peak widths.
+
+    Returns
+    -------
+    tuple of float
+        (T1/Tp, Tz/Tp).
+
+    Raises
+    ------
+    InputError
+        For an unknown family.
+    """
     return _period_ratios(str(name).lower(), float(gamma), float(sigma_a), float(sigma_b))
 
 
@@ -253,7 +390,24 @@ def _period_ratios(key, gamma, sigma_a, sigma_b):
 
 def convert_period(value, source="tz", target="tp", name="jonswap", gamma=3.3,
                    sigma_a=0.07, sigma_b=0.09):
-    """Convert a characteristic period between Tp, T1 and Tz for a spectral family."""
+    """Convert a characteristic period between Tp, T1 and Tz for a spectral family.
+
+    Parameters
+    ----------
+    value : float
+        Period to convert [s].
+    source, target : {"tp", "t1", "tz"}
+        Kind of ``value`` and of the result.
+    name : str, optional
+        Spectral family (see :func:`period_ratios`).
+    gamma, sigma_a, sigma_b : float, optional
+        JONSWAP shape parameters.
+
+    Returns
+    -------
+    float
+        The period of kind ``target`` [s].
+    """
     r1, rz = period_ratios(name, gamma, sigma_a, sigma_b)
     ratio = {"tp": 1.0, "t1": r1, "tz": rz}
     for k in (source, target):
@@ -264,7 +418,32 @@ def convert_period(value, source="tz", target="tp", name="jonswap", gamma=3.3,
 
 def make_spectrum(name, hs=None, tp=None, tz=None, t1=None, gamma=3.3, sigma_a=0.07,
                   sigma_b=0.09, g=G):
-    """Spectrum by name ("jonswap", "pm", "bretschneider"/"ittc") from Hs and one period."""
+    """Spectrum by name from Hs and one period.
+
+    Parameters
+    ----------
+    name : str
+        "jonswap", "pm" / "pierson_moskowitz", "bretschneider" / "ittc" / "issc".
+    hs : float, optional
+        Significant wave height [m]; required except for Pierson-Moskowitz.
+    tp, tz, t1 : float, optional
+        At most one characteristic period [s]; tz and t1 are converted to Tp with
+        :func:`convert_period`. Pierson-Moskowitz takes hs or a period, not both.
+    gamma, sigma_a, sigma_b : float, optional
+        JONSWAP shape parameters.
+    g : float, optional
+        Gravitational acceleration [m/s^2] (Pierson-Moskowitz only).
+
+    Returns
+    -------
+    Spectrum
+        A :class:`Jonswap`, :class:`PiersonMoskowitz` or :class:`Bretschneider`.
+
+    Raises
+    ------
+    InputError
+        For an unknown name, several periods, or a missing hs / period.
+    """
     key = str(name).lower()
     if key not in _NAMES:
         raise InputError(f"unknown spectrum (known: {sorted(_NAMES)})", field="spectrum",

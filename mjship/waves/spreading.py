@@ -18,7 +18,19 @@ from mjship.errors import InputError
 
 
 class Spreading:
-    """A spreading function: ``kind`` "cos2s" (parameter s) or "cosn" (parameter n)."""
+    """Directional spreading function D(theta) [1/rad], unit integral over the circle.
+
+    Calling an instance with theta [rad] relative to the mean direction returns D(theta).
+
+    Parameters
+    ----------
+    kind : {"cos2s", "cosn"}, optional
+        Form (aliases "cos-2s", "mitsuyasu"; "cos-n", "cos^n"); see the module docstring.
+    s : float, optional
+        Exponent of "cos2s", > 0 (default 10).
+    n : float, optional
+        Exponent of "cosn", > 0 (default 2, the ITTC cos^2).
+    """
 
     def __init__(self, kind="cos2s", s=None, n=None):
         self.kind = str(kind).lower()
@@ -46,7 +58,13 @@ class Spreading:
         return np.where(np.abs(th) <= np.pi / 2, self.norm * np.abs(np.cos(th)) ** self.p, 0.0)
 
     def mean_cos(self):
-        """E[cos theta] under D: the first circular moment (closed form, see module doc)."""
+        """First circular moment E[cos theta] under D (closed form, see the module docstring).
+
+        Returns
+        -------
+        float
+            s / (s + 1) for cos2s; Gamma(n/2+1)^2 / (Gamma(n/2+1/2) Gamma(n/2+3/2)) for cosn.
+        """
         if self.kind == "cos2s":
             return self.p / (self.p + 1)
         m = self.p / 2
@@ -54,7 +72,20 @@ class Spreading:
                       - special.gammaln(m + 1.5))
 
     def sample(self, rng, size):
-        """Directions relative to the mean drawn from D by inverting its tabulated CDF."""
+        """Directions drawn from D by inverting its tabulated CDF (4001 points).
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+            Random generator.
+        size : int or tuple of int
+            Number (shape) of samples.
+
+        Returns
+        -------
+        ndarray
+            Directions relative to the mean [rad], within +-half_width.
+        """
         th = np.linspace(-self.half_width, self.half_width, 4001)
         d = self(th)
         cdf = np.concatenate([[0.0], np.cumsum(0.5 * (d[1:] + d[:-1]) * np.diff(th))])
@@ -62,6 +93,13 @@ class Spreading:
         return np.interp(rng.random(size), cdf, th)
 
     def describe(self):
+        """Summary for reports.
+
+        Returns
+        -------
+        dict
+            ``spreading`` (kind) and ``spreading_s`` or ``spreading_n`` (the exponent).
+        """
         return {"spreading": self.kind, ("spreading_s" if self.kind == "cos2s" else "spreading_n"): self.p}
 
 

@@ -23,7 +23,22 @@ def _pos(v, field):
 
 
 def moments(omega, S, orders=(0, 1, 2, 4)):
-    """{n: m_n} of a tabulated one-sided spectrum (trapezoid rule on the given grid)."""
+    """Spectral moments of a tabulated one-sided spectrum (trapezoid rule on the given grid).
+
+    Parameters
+    ----------
+    omega : array_like, shape (n,)
+        Frequencies [rad/s], strictly increasing, n >= 2.
+    S : array_like, shape (..., n)
+        One-sided spectral density [unit^2 s/rad] on ``omega`` (leading axes are batched).
+    orders : sequence of int, optional
+        Moment orders to compute.
+
+    Returns
+    -------
+    dict
+        {n: m_n} [unit^2 (rad/s)^n], each a float or an array of the leading shape of ``S``.
+    """
     w = np.asarray(omega, dtype=float)
     s = np.asarray(S, dtype=float)
     if w.ndim != 1 or w.shape != s.shape[-1:] or w.size < 2:
@@ -35,7 +50,21 @@ def moments(omega, S, orders=(0, 1, 2, 4)):
 
 
 def periods(m):
-    """T1, Tz, Tc [s] and bandwidth eps from a dict of moments (missing ones give NaN)."""
+    """Characteristic periods and bandwidth from spectral moments.
+
+    T1 = 2 pi m0/m1, Tz = 2 pi sqrt(m0/m2), Tc = 2 pi sqrt(m2/m4) (mean crest period) and
+    epsilon = sqrt(1 - m2^2 / (m0 m4)) (Cartwright & Longuet-Higgins 1956).
+
+    Parameters
+    ----------
+    m : dict
+        {n: m_n} as from :func:`moments`; missing orders give NaN.
+
+    Returns
+    -------
+    dict
+        ``t1``, ``tz``, ``tc`` [s] and ``epsilon`` [-].
+    """
     m0, m1, m2, m4 = (m.get(k, np.nan) for k in (0, 1, 2, 4))
     with np.errstate(divide="ignore", invalid="ignore"):
         return {"t1": 2 * np.pi * m0 / m1, "tz": 2 * np.pi * np.sqrt(m0 / m2),
@@ -44,13 +73,40 @@ def periods(m):
 
 
 def peak_period(omega, S):
-    """Tp = 2 pi / omega at the spectral maximum (on the grid)."""
+    """Peak period Tp = 2 pi / omega at the maximum of S on the grid.
+
+    Parameters
+    ----------
+    omega : array_like
+        Frequencies [rad/s].
+    S : array_like
+        Spectral density on ``omega``.
+
+    Returns
+    -------
+    float
+        Tp [s].
+    """
     w = np.asarray(omega, dtype=float)
     return 2 * np.pi / w[np.argmax(np.asarray(S))]
 
 
 def amplitude(m0, kind="significant"):
-    """Lee eq 17: C sqrt(m0); kind in average / significant / one_tenth."""
+    """Rayleigh amplitude statistic C sqrt(m0) (Lee 1976 eq. 17).
+
+    Parameters
+    ----------
+    m0 : float or array_like
+        Response variance [unit^2], > 0.
+    kind : {"average", "significant", "one_tenth"}
+        C = 1.253, 2.0 or 2.546: the mean amplitude, the mean of the highest third, the mean of
+        the highest tenth.
+
+    Returns
+    -------
+    float or ndarray
+        Amplitude [unit] (single amplitude; double it for a height).
+    """
     if kind not in AMPLITUDE_COEFFICIENTS:
         raise InputError(f"kind must be one of {list(AMPLITUDE_COEFFICIENTS)}", field="kind",
                          value=kind)
@@ -58,8 +114,20 @@ def amplitude(m0, kind="significant"):
 
 
 def rayleigh_mean_of_highest(fraction):
-    """Mean of the highest ``fraction`` of Rayleigh amplitudes, in units of sqrt(m0):
-    a_q + sqrt(pi/2) erfc(a_q / sqrt 2) / q with a_q = sqrt(2 ln(1/q)) (fraction = 1: mean)."""
+    """Mean of the highest ``fraction`` of Rayleigh amplitudes, in units of sqrt(m0).
+
+    a_q + sqrt(pi/2) erfc(a_q / sqrt 2) / q with a_q = sqrt(2 ln(1/q)).
+
+    Parameters
+    ----------
+    fraction : float
+        q in (0, 1]; 1 gives the mean amplitude sqrt(pi/2), 1/3 the significant one (~2.0).
+
+    Returns
+    -------
+    float
+        Mean amplitude / sqrt(m0) [-].
+    """
     q = float(fraction)
     if not 0 < q <= 1:
         raise InputError("fraction must lie in (0, 1]", field="fraction", value=fraction)
@@ -68,31 +136,105 @@ def rayleigh_mean_of_highest(fraction):
 
 
 def n_cycles(duration, m0, m2):
-    """Number of zero up-crossings in ``duration`` seconds: duration / Tz."""
+    """Number of zero up-crossings in a duration: duration / Tz.
+
+    Parameters
+    ----------
+    duration : float
+        Exposure time [s].
+    m0, m2 : float
+        Spectral moments [unit^2], [unit^2 rad^2/s^2].
+
+    Returns
+    -------
+    float
+        Expected number of cycles [-].
+    """
     return float(duration) / (2 * np.pi * np.sqrt(m0 / m2))
 
 
 def most_probable_extreme(m0, n):
-    """Most probable largest amplitude in n cycles, sqrt(2 m0 ln n) (large-n mode)."""
+    """Most probable largest amplitude in n cycles, sqrt(2 m0 ln n) (large-n mode).
+
+    Parameters
+    ----------
+    m0 : float or array_like
+        Response variance [unit^2].
+    n : float or array_like
+        Number of cycles, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Amplitude [unit].
+    """
     n = _pos(n, "n_cycles")
     return np.sqrt(2 * _pos(m0, "m0") * np.log(n))
 
 
 def expected_extreme(m0, n):
-    """Expected largest amplitude in n cycles (Longuet-Higgins 1952, as Trincas):
-    sqrt(2 m0) (sqrt(ln n) + 0.2886 / sqrt(ln n))."""
+    """Expected largest amplitude in n cycles (Longuet-Higgins 1952).
+
+    sqrt(2 m0) (sqrt(ln n) + gamma_E / (2 sqrt(ln n))), gamma_E the Euler constant.
+
+    Parameters
+    ----------
+    m0 : float or array_like
+        Response variance [unit^2].
+    n : float or array_like
+        Number of cycles, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Amplitude [unit].
+    """
     ln = np.log(_pos(n, "n_cycles"))
     return np.sqrt(2 * _pos(m0, "m0")) * (np.sqrt(ln) + 0.5 * EULER_GAMMA / np.sqrt(ln))
 
 
 def extreme_exceedance(level, m0, n):
-    """P(largest of n independent Rayleigh amplitudes > level) = 1 - (1 - e^(-a^2/2m0))^n."""
+    """Probability that the largest of n independent Rayleigh amplitudes exceeds a level.
+
+    P = 1 - (1 - exp(-a^2 / (2 m0)))^n.
+
+    Parameters
+    ----------
+    level : float or array_like
+        Amplitude a [unit].
+    m0 : float
+        Response variance [unit^2].
+    n : float
+        Number of cycles.
+
+    Returns
+    -------
+    float or ndarray
+        Probability [-].
+    """
     q = np.exp(-np.asarray(level, dtype=float) ** 2 / (2 * _pos(m0, "m0")))
     return -np.expm1(n * np.log1p(-q))
 
 
 def ochi_extreme(m0, m2, hours, risk=0.01):
-    """Lee eq 20 (Ochi 1973): amplitude exceeded with probability ~risk in ``hours``."""
+    """Design extreme amplitude exceeded with probability ``risk`` (Ochi 1973; Lee 1976 eq. 20).
+
+    sqrt(2 m0 ln(n / risk)) with n = 3600 hours / (2 pi) sqrt(m2 / m0) cycles.
+
+    Parameters
+    ----------
+    m0, m2 : float
+        Spectral moments [unit^2], [unit^2 rad^2/s^2].
+    hours : float
+        Exposure time [h].
+    risk : float or array_like, optional
+        Probability of exceedance in (0, 1].
+
+    Returns
+    -------
+    float or ndarray
+        Amplitude [unit].
+    """
     m0 = _pos(m0, "m0")
     m2 = _pos(m2, "m2")
     risk = np.asarray(risk, dtype=float)
@@ -103,11 +245,29 @@ def ochi_extreme(m0, m2, hours, risk=0.01):
 
 
 def slamming_rate(var_motion, var_velocity, clearance, threshold_velocity=0.0, duration=3600.0):
-    """Lee eq 18: expected number of slams (threshold_velocity > 0), bottom emergences or deck
-    wettings (threshold 0, clearance = freeboard) in ``duration`` seconds (default per hour).
+    """Expected number of slams, emergences or deck wettings (Ochi 1964; Lee 1976 eq. 18).
 
-    var_motion: variance E of the relative vertical motion [m^2] at the point; var_velocity: the
-    variance Ev of the relative velocity [m^2/s^2]; clearance Co [m]; threshold VT [m/s]."""
+    rate = duration / (2 pi) sqrt(Ev/E) exp(-Co^2/(2E) - VT^2/(2Ev)). With VT = 0 it counts
+    bottom emergences (Co = local draught) or deck wettings (Co = freeboard); with VT > 0, slams.
+
+    Parameters
+    ----------
+    var_motion : float or array_like
+        Variance E of the relative vertical motion at the point [m^2].
+    var_velocity : float or array_like
+        Variance Ev of the relative vertical velocity [m^2/s^2].
+    clearance : float or array_like
+        Clearance Co: draught at the point or freeboard [m].
+    threshold_velocity : float or array_like, optional
+        Threshold relative velocity VT [m/s] (0: emergences only).
+    duration : float, optional
+        Exposure time [s], default one hour.
+
+    Returns
+    -------
+    float or ndarray
+        Expected number of events in ``duration``.
+    """
     E = _pos(var_motion, "var_motion")
     Ev = _pos(var_velocity, "var_velocity")
     co = np.asarray(clearance, dtype=float)
@@ -117,7 +277,26 @@ def slamming_rate(var_motion, var_velocity, clearance, threshold_velocity=0.0, d
 
 
 def response_statistics(omega, S, duration=3 * 3600.0, risk=0.01):
-    """All of the above for a tabulated response spectrum (dict, SI units)."""
+    """Short-term statistics of a tabulated response spectrum.
+
+    Parameters
+    ----------
+    omega : array_like
+        Frequencies [rad/s], strictly increasing.
+    S : array_like
+        One-sided response spectrum [unit^2 s/rad].
+    duration : float, optional
+        Exposure time [s] for the extremes, default 3 h.
+    risk : float, optional
+        Probability for :func:`ochi_extreme`.
+
+    Returns
+    -------
+    dict
+        ``m0, m1, m2, m4``, ``t1, tz, tc, tp`` [s], ``epsilon``, ``n_cycles``,
+        ``most_probable_extreme``, ``expected_extreme``, ``ochi_extreme``, ``risk``,
+        ``amplitude_average / _significant / _one_tenth`` and ``hs`` = 4 sqrt(m0) [unit].
+    """
     m = moments(omega, S)
     p = periods(m)
     n = n_cycles(duration, m[0], m[2])
@@ -132,7 +311,21 @@ def response_statistics(omega, S, duration=3 * 3600.0, risk=0.01):
 
 # -- record analysis (for checks against generated or measured time series) -------------------
 def zero_upcrossing_waves(t, eta):
-    """Individual waves between zero up-crossings: (heights, crest amplitudes, periods)."""
+    """Individual waves of a record between zero up-crossings.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s].
+    eta : array_like
+        Zero-mean signal on ``t`` (e.g. elevation [m]).
+
+    Returns
+    -------
+    heights, crests, periods : ndarray
+        Crest-to-trough heights and crest amplitudes [unit], periods between linearly
+        interpolated up-crossings [s]; empty arrays with fewer than two up-crossings.
+    """
     eta = np.asarray(eta, dtype=float)
     t = np.asarray(t, dtype=float)
     up = np.nonzero((eta[:-1] < 0) & (eta[1:] >= 0))[0]
