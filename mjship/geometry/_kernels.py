@@ -21,10 +21,31 @@ _OPTS = dict(cache=True, nogil=True, error_model="numpy", boundscheck=False)
 
 @njit(void(_F2C, _I2C, _F2C, _F1C, _F1C, _F1C), **_OPTS)
 def accumulate(r, faces, S, d, p, acc):
-    """acc (6,) += body-frame [int p n dA, int p r x n dA] over the part of the mesh with d < 0.
+    """Add the body-frame integrals [int p n dA, int p r x n dA] over the part d < 0 to ``acc``.
 
-    r (n, 3) body-frame vertices, faces (m, 3), S (m, 3) face area vectors A n, d and p (n,) the
-    signed distance (negative = wet) and the pressure at the vertices."""
+    Pressure linear over each face; a cut face contributes its wet corner triangle (or the face
+    minus the dry one) in barycentric form, as :class:`mjship.geometry.clip.WettedSurface`.
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, 3)
+        Body-frame vertices [m] (C-contiguous float64).
+    faces : ndarray, shape (m, 3)
+        Vertex indices of each triangle (intp), counter-clockwise seen from outside.
+    S : ndarray, shape (m, 3)
+        Face area vectors A n [m^2], n outward.
+    d : ndarray, shape (n,)
+        Signed distance at the vertices [m], negative = wet.
+    p : ndarray, shape (n,)
+        Pressure at the vertices [Pa] (or any linear field).
+    acc : ndarray, shape (6,)
+        Accumulator, updated in place: force-like [Pa m^2] then moment-like [Pa m^3] about the
+        body origin.
+
+    Returns
+    -------
+    None
+    """
     fx = fy = fz = mx = my = mz = 0.0
     for f in range(faces.shape[0]):
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
@@ -89,7 +110,26 @@ def accumulate(r, faces, S, d, p, acc):
 
 @njit(_F1C(_F2C, _I2C, _F2C, _F1C, _F1C), **_OPTS)
 def integrate(r, faces, S, d, p):
-    """Body-frame [int p n dA, int p r x n dA] (6,) over d < 0 (WettedSurface._integrate)."""
+    """Body-frame [int p n dA, int p r x n dA] over the part d < 0 (as WettedSurface._integrate).
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, 3)
+        Body-frame vertices [m] (C-contiguous float64).
+    faces : ndarray, shape (m, 3)
+        Vertex indices of each triangle (intp), counter-clockwise seen from outside.
+    S : ndarray, shape (m, 3)
+        Face area vectors A n [m^2], n outward.
+    d : ndarray, shape (n,)
+        Signed distance at the vertices [m], negative = wet.
+    p : ndarray, shape (n,)
+        Pressure at the vertices [Pa].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        Integrals [N, N m] about the body origin, body frame (no sign change).
+    """
     acc = np.zeros(6)
     accumulate(r, faces, S, d, p, acc)
     return acc
@@ -97,7 +137,22 @@ def integrate(r, faces, S, d, p):
 
 @njit(_F2C(_F2C, _F2, _F1), **_OPTS)
 def transform(r, R, pos):
-    """Earth-frame vertices pos + R r_body (n, 3)."""
+    """Earth-frame vertices pos + R r_body.
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, 3)
+        Body-frame vertices [m].
+    R : ndarray, shape (3, 3)
+        Rotation body -> earth.
+    pos : ndarray, shape (3,)
+        Earth-frame position of the body origin [m].
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        Earth-frame vertices [m].
+    """
     n = r.shape[0]
     v = np.empty((n, 3))
     for i in range(n):
@@ -123,8 +178,32 @@ def _to_earth(acc, R, pos, ref, scale):
 
 @njit(_F1C(_F2C, _I2C, _F2C, _F2, _F1, _F1, float64), **_OPTS)
 def hydrostatic_wrench(r, faces, S, R, pos, ref, rho_g):
-    """Calm-water (p = -rho g z below z = 0) force and moment about ref, earth frame, (6,):
-    the earth-frame depth z = R[2] . r + pos_z serves as both d and p/(-rho g)."""
+    """Calm-water hydrostatic force and moment, p = -rho g z below z = 0, earth frame.
+
+    The earth-frame depth z = R[2] . r + pos_z serves as both the signed distance and p/(-rho g).
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, 3)
+        Body-frame vertices [m] (C-contiguous float64).
+    faces : ndarray, shape (m, 3)
+        Vertex indices of each triangle (intp), counter-clockwise seen from outside.
+    S : ndarray, shape (m, 3)
+        Face area vectors A n [m^2], n outward.
+    R : ndarray, shape (3, 3)
+        Rotation body -> earth.
+    pos : ndarray, shape (3,)
+        Earth-frame position of the body origin [m] (earth frame z up, z = 0 calm water).
+    ref : ndarray, shape (3,)
+        Earth-frame point the moment is taken about [m].
+    rho_g : float
+        rho g [N/m^3].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        Force [N] and moment about ``ref`` [N m], earth frame.
+    """
     n = r.shape[0]
     z = np.empty(n)
     for i in range(n):
@@ -136,8 +215,32 @@ def hydrostatic_wrench(r, faces, S, R, pos, ref, rho_g):
 
 @njit(_F1C(_F2C, _I2C, _F2C, _F1C, _F1C, _F2, _F1, _F1), **_OPTS)
 def pressure_wrench(r, faces, S, d, p, R, pos, ref):
-    """F = -int p n dS, M = -int p (r - ref) x n dS (earth frame, (6,)) over d < 0 for vertex
-    pressures p (n,), hull at pos + R r_body."""
+    """Pressure force F = -int p n dS and moment M = -int p (r - ref) x n dS over d < 0.
+
+    Parameters
+    ----------
+    r : ndarray, shape (n, 3)
+        Body-frame vertices [m] (C-contiguous float64).
+    faces : ndarray, shape (m, 3)
+        Vertex indices of each triangle (intp), counter-clockwise seen from outside.
+    S : ndarray, shape (m, 3)
+        Face area vectors A n [m^2], n outward.
+    d : ndarray, shape (n,)
+        Signed distance of the vertices from the free surface [m], negative = wet.
+    p : ndarray, shape (n,)
+        Pressure at the vertices [Pa].
+    R : ndarray, shape (3, 3)
+        Rotation body -> earth.
+    pos : ndarray, shape (3,)
+        Earth-frame position of the body origin [m].
+    ref : ndarray, shape (3,)
+        Earth-frame point the moment is taken about [m].
+
+    Returns
+    -------
+    ndarray, shape (6,)
+        Force [N] and moment [N m], earth frame.
+    """
     acc = np.zeros(6)
     accumulate(r, faces, S, d, p, acc)
     return _to_earth(acc, R, pos, ref, -1.0)

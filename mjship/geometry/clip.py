@@ -33,15 +33,42 @@ _CODE_WEIGHTS = np.array([1, 2, 4], dtype=np.intp)
 
 
 def plane_distance(vertices, point, normal):
-    """Signed distance of vertices (n, 3) from the plane through ``point`` with unit ``normal``
-    (positive on the side the normal points to, the dry side)."""
+    """Signed distance of vertices from a plane.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Points [m].
+    point : array_like, shape (3,)
+        A point of the plane [m].
+    normal : array_like, shape (3,)
+        Plane normal (normalised here), pointing to the dry side.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Distance [m], positive on the side the normal points to (dry), negative = wet.
+    """
     normal = np.asarray(normal, float)
     normal = normal / np.linalg.norm(normal)
     return (np.asarray(vertices, float) - np.asarray(point, float)) @ normal
 
 
 def surface_distance(vertices, eta_fn):
-    """d = z - eta(x, y) at vertices (n, 3); eta_fn takes x, y arrays. eta_fn None: calm, d = z."""
+    """Vertical distance d = z - eta(x, y) of vertices from a free surface (earth frame, z up).
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Earth-frame points [m].
+    eta_fn : callable or None
+        eta(x, y) [m] taking x, y arrays; None for calm water (d = z).
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        d [m], negative = wet.
+    """
     v = np.asarray(vertices, float)
     if eta_fn is None:
         return v[:, 2].copy()
@@ -49,10 +76,26 @@ def surface_distance(vertices, eta_fn):
 
 
 def wet_quads(vertices, faces, d, *fields):
-    """Wet part of each face as a quad (m, 4, 3) of corner positions (repeated corners where it
-    is a triangle or empty), plus each per-vertex field (n,) interpolated to the corners (m, 4).
+    """Wet part (d < 0) of each face as a quad, with per-vertex fields interpolated to its corners.
 
-    ``d`` is the signed distance at the vertices (negative = wet)."""
+    Corners repeat where the wet part is a triangle or empty.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Vertices [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices).
+    d : ndarray, shape (n,)
+        Signed distance at the vertices [m], negative = wet.
+    *fields : array_like, shape (n,)
+        Per-vertex fields (e.g. pressure) to interpolate linearly along the cut edges.
+
+    Returns
+    -------
+    ndarray or list of ndarray
+        Quads (m, 4, 3) [m]; with ``fields``, a list [quads, field_0 (m, 4), ...].
+    """
     v = np.asarray(vertices, float)
     faces = np.asarray(faces)
     tri = v[faces]                                   # (m, 3, 3)
@@ -76,8 +119,24 @@ def wet_quads(vertices, faces, d, *fields):
 
 
 def wet_triangles(vertices, faces, d, *fields):
-    """Wet part of a closed mesh as a triangle soup (k, 3, 3) (zero-area pieces removed), and
-    each per-vertex field interpolated to the triangle corners (k, 3)."""
+    """Wet part (d < 0) of a closed mesh as a triangle soup, zero-area pieces removed.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Vertices [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices).
+    d : ndarray, shape (n,)
+        Signed distance at the vertices [m], negative = wet.
+    *fields : array_like, shape (n,)
+        Per-vertex fields to interpolate to the triangle corners.
+
+    Returns
+    -------
+    ndarray or list of ndarray
+        Triangles (k, 3, 3) [m]; with ``fields``, a list [triangles, field_0 (k, 3), ...].
+    """
     res = wet_quads(vertices, faces, d, *fields)
     quads, fq = (res[0], res[1:]) if fields else (res, [])
     tri = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
@@ -92,18 +151,31 @@ def wet_triangles(vertices, faces, d, *fields):
 def pressure_wrench(vertices_earth, faces, eta_fn, pressure_fn, ref_point):
     """Force and moment of a pressure field on the wetted part of a closed hull.
 
-    F = -int_Sw p n dS,  M = -int_Sw p (r - r_ref) x n dS  (n outward; earth frame; SI).
+    F = -int_Sw p n dS,  M = -int_Sw p (r - r_ref) x n dS (n outward; earth frame; SI). The
+    wetted surface is z < eta, clipped exactly triangle by triangle (see the module docstring);
+    the pressure is taken linear over each face (exact for p linear in position, e.g.
+    hydrostatic; otherwise the integral of its linear interpolant, second-order accurate in the
+    panel size). Each call rebuilds the per-face data; a rigid hull stepping in time should use
+    :class:`WettedSurface`, which precomputes it in the body frame (several times faster).
 
-    vertices_earth (n, 3) the hull's vertices in the earth frame, faces (m, 3);
-    eta_fn(x, y) -> free-surface elevation (None: calm water, eta = 0); the wetted surface is
-    z < eta, clipped exactly triangle by triangle (see the module docstring);
-    pressure_fn(points (k, 3)) -> pressure [Pa] (k,), evaluated at the vertices and taken linear
-    over each face (exact for p linear in position, e.g. hydrostatic; otherwise the integral of
-    its linear interpolant, second-order accurate in the panel size).
-    Returns (force (3,), moment (3,) about ref_point).
+    Parameters
+    ----------
+    vertices_earth : array_like, shape (n, 3)
+        Hull vertices in the earth frame (z up, z = 0 calm water) [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices), outward normals.
+    eta_fn : callable or None
+        Free-surface elevation eta(x, y) [m]; None for calm water (eta = 0).
+    pressure_fn : callable
+        pressure_fn(points (k, 3)) -> pressure [Pa] (k,), evaluated at the vertices.
+    ref_point : array_like, shape (3,)
+        Earth-frame point the moment is taken about [m].
 
-    Each call rebuilds the per-face data; a rigid hull stepping in time should use
-    :class:`WettedSurface`, which precomputes it in the body frame (several times faster)."""
+    Returns
+    -------
+    force, moment : ndarray, shape (3,)
+        [N] and [N m] about ``ref_point``, earth frame.
+    """
     v = np.asarray(vertices_earth, float)
     faces = np.asarray(faces)
     d = surface_distance(v, eta_fn)
@@ -117,7 +189,26 @@ def hydrostatic_wrench(vertices_earth, faces, rho, g, ref_point):
 
     Exact for the mesh (p is linear): F = rho g int_Sw z n dS, which equals (0, 0, rho g V) and
     M = rho g V (r_B - r_ref) x e_z for the submerged volume V with centre r_B (Archimedes).
-    See :func:`pressure_wrench` about speed."""
+    See :func:`pressure_wrench` about speed.
+
+    Parameters
+    ----------
+    vertices_earth : array_like, shape (n, 3)
+        Hull vertices in the earth frame (z up, z = 0 calm water) [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices), outward normals.
+    rho : float
+        Water density [kg/m^3].
+    g : float
+        Gravitational acceleration [m/s^2].
+    ref_point : array_like, shape (3,)
+        Earth-frame point the moment is taken about [m].
+
+    Returns
+    -------
+    force, moment : ndarray, shape (3,)
+        [N] and [N m], earth frame.
+    """
     v = np.asarray(vertices_earth, float)
     z = v[:, 2]
     acc = _integrate_transient(v - np.asarray(ref_point, float), np.asarray(faces), z, z)
@@ -200,6 +291,20 @@ class WettedSurface:
         self._flat4 = np.concatenate([f, np.full((len(f), 1), len(r))], axis=1).ravel()
 
     def earth_vertices(self, R, pos):
+        """Hull vertices placed in the earth frame, pos + R r_body.
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3)
+            Rotation body -> earth.
+        pos : array_like, shape (3,)
+            Earth-frame position of the body origin [m].
+
+        Returns
+        -------
+        ndarray, shape (n, 3)
+            Earth-frame vertices [m].
+        """
         return self.vertices @ np.asarray(R, float).T + pos
 
     def _integrate(self, d, p):
@@ -249,10 +354,29 @@ class WettedSurface:
         return acc
 
     def wrench(self, R, pos, pressure_fn, eta_fn=None, ref_point=None):
-        """Force and moment (earth frame, moment about ref_point, default pos) of the pressure
-        ``pressure_fn(points_earth (n, 3)) -> (n,)`` [Pa], evaluated at the vertices and taken
-        linear over each face, on the part below z = eta_fn(x, y) (None: calm water, z < 0).
-        F = -int p n dS, M = -int p (r - r_ref) x n dS."""
+        """Pressure force and moment on the part of the hull below the free surface.
+
+        F = -int p n dS, M = -int p (r - r_ref) x n dS; p evaluated at the vertices and taken linear
+        over each face; wet is z < eta_fn(x, y) (calm water z < 0 when None).
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3)
+            Rotation body -> earth.
+        pos : array_like, shape (3,)
+            Earth-frame position of the body origin [m].
+        pressure_fn : callable
+            pressure_fn(points_earth (n, 3)) -> pressure [Pa] (n,).
+        eta_fn : callable, optional
+            Free-surface elevation eta(x, y) [m], earth frame.
+        ref_point : array_like, shape (3,), optional
+            Earth-frame point the moment is taken about [m]; default ``pos``.
+
+        Returns
+        -------
+        force, moment : ndarray, shape (3,)
+            [N] and [N m], earth frame.
+        """
         R, pos = _pose(R, pos)
         k = self._kern
         v = self.vertices @ R.T + pos if k is None else k.transform(self.vertices, R, pos)
@@ -270,8 +394,26 @@ class WettedSurface:
         return force, moment
 
     def hydrostatic_wrench(self, R, pos, rho, g, ref_point=None):
-        """Calm-water hydrostatic force and moment (earth frame), p = -rho g z below z = 0,
-        moment about ref_point (default pos). Exact for the mesh (p is linear in position)."""
+        """Calm-water hydrostatic force and moment, p = -rho g z below z = 0 (exact for the mesh).
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3)
+            Rotation body -> earth.
+        pos : array_like, shape (3,)
+            Earth-frame position of the body origin [m].
+        rho : float
+            Water density [kg/m^3].
+        g : float
+            Gravitational acceleration [m/s^2].
+        ref_point : array_like, shape (3,), optional
+            Earth-frame point the moment is taken about [m]; default ``pos``.
+
+        Returns
+        -------
+        force, moment : ndarray, shape (3,)
+            [N] and [N m], earth frame.
+        """
         R, pos = _pose(R, pos)
         k = self._kern
         if k is not None:
@@ -343,13 +485,27 @@ def _vertex_field(a, n, name):
 
 
 class Immersed:
-    """Integrals of the part of a closed mesh below a plane, in the plane's frame (origin
-    ``point``, axes e1, e2 in the plane and e3 = its normal, pointing to the dry side).
+    """Integrals of the part of a closed mesh below a plane, in the plane's frame.
 
-    volume; centroid (3,) of the submerged volume (global coordinates); waterplane_area;
-    waterplane_centroid (3,) (global); waterplane moments about that centroid in (e1, e2):
-    i11 = int s2^2 dA (about the e1 axis), i22 = int s1^2 dA, i12 = int s1 s2 dA; and the raw
-    in-plane first and second moments (wp_m1 (2,), wp_m2 (2, 2)) about ``point``."""
+    The frame has origin ``point``, axes e1, e2 in the plane and e3 = its normal, pointing to
+    the dry side. Attributes: ``volume`` [m^3]; ``centroid`` (3,) of the submerged volume
+    (global coordinates) [m]; ``waterplane_area`` [m^2]; ``waterplane_centroid`` (3,) (global)
+    [m]; waterplane moments about that centroid in (e1, e2) [m^4]: ``i11`` = int s2^2 dA (about
+    the e1 axis), ``i22`` = int s1^2 dA, ``i12`` = int s1 s2 dA; the raw in-plane first and
+    second moments ``wp_m1`` (2,) and ``wp_m2`` (2, 2) about ``point``; ``wetted_area`` [m^2];
+    ``axes`` (3, 3), rows e1, e2, e3.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Mesh vertices [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices), outward normals.
+    point : array_like, shape (3,), optional
+        A point of the plane [m].
+    normal : array_like, shape (3,), optional
+        Plane normal, towards the dry side (default +z).
+    """
 
     def __init__(self, vertices, faces, point=(0.0, 0.0, 0.0), normal=(0.0, 0.0, 1.0)):
         point = np.asarray(point, float)
@@ -392,8 +548,24 @@ class Immersed:
 
 
 def clip_mesh(vertices, faces, d):
-    """Wet part (d < 0) of a closed mesh as a trimesh.Trimesh (open surface; the waterline edges
-    are its boundary). Duplicate cut points shared by neighbouring faces are merged."""
+    """Wet part (d < 0) of a closed mesh as an open trimesh surface.
+
+    The waterline edges are its boundary; duplicate cut points shared by neighbouring faces are
+    merged.
+
+    Parameters
+    ----------
+    vertices : array_like, shape (n, 3)
+        Vertices [m].
+    faces : array_like, shape (m, 3)
+        Triangles (vertex indices).
+    d : ndarray, shape (n,)
+        Signed distance at the vertices [m], negative = wet.
+
+    Returns
+    -------
+    trimesh.Trimesh
+    """
     import trimesh
     tri = wet_triangles(vertices, faces, d)
     m = trimesh.Trimesh(tri.reshape(-1, 3), np.arange(len(tri) * 3).reshape(-1, 3),

@@ -104,9 +104,25 @@ def _loft(x, rings):
 def box(length, beam, depth, n_x=2, n_y=1, n_z=1):
     """Rectangular box barge L x B x D: x in [-L/2, L/2], y in [-B/2, B/2], z in [0, D].
 
-    n_x stations (>= 2), n_y bottom/deck segments per half beam, n_z segments up each side.
-    Planar faces, so any hydrostatic integral of it is exact; the resolution only serves to give a
-    wanted face count (about 4 (n_x - 1)(2 n_y + n_z) + 2 n_ring)."""
+    Planar faces, so any hydrostatic integral of it is exact; the resolution only serves to give
+    a wanted face count (about 4 (n_x - 1)(2 n_y + n_z) + 2 n_ring).
+
+    Parameters
+    ----------
+    length, beam, depth : float
+        L, B, D [m], > 0.
+    n_x : int, optional
+        Number of stations, >= 2.
+    n_y : int, optional
+        Bottom / deck segments per half beam, >= 1.
+    n_z : int, optional
+        Segments up each side, >= 1.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed mesh in the hull frame (x forward, y port, z up, keel at z = 0), outward normals.
+    """
     L, B, D = (_positive(n, v) for n, v in (("length", length), ("beam", beam), ("depth", depth)))
     n_x, n_y, n_z = _count("n_x", n_x, 2), _count("n_y", n_y, 1), _count("n_z", n_z, 1)
     x = np.linspace(-L / 2, L / 2, n_x)
@@ -117,22 +133,36 @@ def box(length, beam, depth, n_x=2, n_y=1, n_z=1):
 
 
 def wigley(length, beam, draft, depth, n_x=41, n_z=12, n_above=2, n_deck=1):
-    """Wigley hull (Wigley 1934; the ITTC seakeeping form with a parabolic waterline and section):
+    """Wigley hull (Wigley 1934; the ITTC seakeeping form with a parabolic waterline and section).
 
         y = B/2 (1 - (2x/L)^2) (1 - (zeta/T)^2),   -T <= zeta <= 0,
 
     with zeta = z - T measured up from the design waterline (hull frame z = T + zeta). Its exact
-    displaced volume at the design draft is (4/9) L B T, i.e. Cb = 4/9.
+    displaced volume at the design draft is (4/9) L B T, i.e. Cb = 4/9. Above the design
+    waterline (T < z <= depth) the sides continue vertically, y = B/2 (1 - (2x/L)^2): the analytic
+    surface has dy/dzeta = 0 at zeta = 0, so this wall-sided topside joins it with a continuous
+    slope. The deck is flat at z = depth and the ends are vertical stem and stern lines (zero
+    beam at x = +-L/2). The design waterline z = T is a row of vertices, so the design draft is
+    captured exactly.
 
-    Above the design waterline (T < z <= depth) the sides continue vertically,
-    y = B/2 (1 - (2x/L)^2): the analytic surface has dy/dzeta = 0 at zeta = 0, so this wall-sided
-    topside joins it with a continuous slope. The deck is flat at z = depth and the ends are
-    vertical stem and stern lines (zero beam at x = +-L/2).
+    Parameters
+    ----------
+    length, beam, draft, depth : float
+        L, B, T, D [m], > 0, with D > T.
+    n_x : int, optional
+        Stations, uniform in x, >= 3.
+    n_z : int, optional
+        Segments below the waterline (uniform: both parabolas have constant curvature), >= 2.
+    n_above : int, optional
+        Segments of topside, >= 1.
+    n_deck : int, optional
+        Deck segments per half beam, >= 1.
 
-    n_x stations (uniform in x, >= 3), n_z segments below the waterline (uniform: both
-    parabolas have constant curvature), n_above segments of topside, n_deck deck segments
-    per half beam.
-    The design waterline z = T is a row of vertices, so the design draft is captured exactly."""
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed mesh in the hull frame (x forward from midships, y port, z up, keel at z = 0).
+    """
     L, B, T, D = (_positive(n, v) for n, v in
                   (("length", length), ("beam", beam), ("draft", draft), ("depth", depth)))
     if D <= T:
@@ -158,14 +188,38 @@ def lewis_hull(length, beam, draft, depth, cb, cm=0.98, cwp=None, n_x=41, n_z=12
         b(x) = B/2 (1 - |2x/L|^p_w),   A(x) = cm B T (1 - |2x/L|^p_a),
 
     with p_a = cb / (cm - cb) so that the integral of A gives cb L B T, and p_w = cwp / (1 - cwp)
-    so that the waterplane coefficient is cwp (default (1 + 2 cb)/3, a usual design estimate).
-    Each station is the Lewis form (Lewis 1929, via :func:`mjship.strip.lewis.lewis_coefficients`)
-    of beam 2 b(x), draft T and area coefficient sigma = A / (2 b T), clamped into the valid range
-    of Vredeveldt & Journee (1993) (Journee's limits). Where the clamp acts the section area changes, so the mesh's
-    actual block coefficient can differ from ``cb`` (compute it from the mesh volume at draft T).
-    Full Lewis forms (sigma near 1) bulge slightly below the keel point off the centreline; those
-    points are flattened onto the baseline z = 0. Above the waterline the sides are vertical to the
-    flat deck at ``depth``; the ends are zero-beam stem and stern lines.
+    so that the waterplane coefficient is cwp. Each station is the Lewis form (Lewis 1929, via
+    :func:`mjship.strip.lewis.lewis_coefficients`) of beam 2 b(x), draft T and area coefficient
+    sigma = A / (2 b T), clamped into the valid range of Vredeveldt & Journee (1993). Where the
+    clamp acts the section area changes, so the mesh's actual block coefficient can differ from
+    ``cb`` (compute it from the mesh volume at draft T). Full Lewis forms (sigma near 1) bulge
+    slightly below the keel point off the centreline; those points are flattened onto the
+    baseline z = 0. Above the waterline the sides are vertical to the flat deck at ``depth``; the
+    ends are zero-beam stem and stern lines.
+
+    Parameters
+    ----------
+    length, beam, draft, depth : float
+        L, B, T, D [m], > 0, with D > T.
+    cb : float
+        Block coefficient, 0 < cb < cm.
+    cm : float, optional
+        Midship coefficient in (0, 1].
+    cwp : float, optional
+        Waterplane coefficient in (cb, 1); default (1 + 2 cb) / 3, a usual design estimate.
+    n_x : int, optional
+        Stations, uniform in x, >= 3.
+    n_z : int, optional
+        Segments of each section below the waterline, >= 2.
+    n_above : int, optional
+        Segments of topside, >= 1.
+    n_deck : int, optional
+        Deck segments per half beam, >= 1.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed mesh in the hull frame (x forward from midships, y port, z up, keel at z = 0).
     """
     from mjship.strip.lewis import lewis_coefficients, lewis_map
 

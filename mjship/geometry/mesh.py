@@ -20,10 +20,29 @@ MIN_EXTENT, MAX_EXTENT = 0.05, 1000.0
 
 
 def load_mesh(path, scale=1.0):
-    """Read a triangle mesh (STL, OBJ, PLY, ...) with trimesh and scale it by ``scale``.
+    """Read a triangle mesh (STL, OBJ, PLY, OFF, GLB, glTF) with trimesh and scale it.
 
     Vertices closer than 1e-9 of the mesh size are merged (STL stores each triangle's corners
-    separately). The mesh is not checked here: call :func:`check_mesh`."""
+    separately). The mesh is not checked here: call :func:`check_mesh`.
+
+    Parameters
+    ----------
+    path : str or Path
+        Mesh file.
+    scale : float, optional
+        Factor applied to the coordinates to give metres, > 0.
+
+    Returns
+    -------
+    trimesh.Trimesh
+
+    Raises
+    ------
+    InputError
+        For an unsupported format or a bad scale.
+    MeshError
+        If the file cannot be read or holds no triangles.
+    """
     path = Path(path)
     if path.suffix.lower() not in _FORMATS:
         raise InputError(f"unsupported mesh format (use one of {sorted(_FORMATS)})",
@@ -47,12 +66,25 @@ def load_mesh(path, scale=1.0):
 
 
 def check_mesh(mesh, name="mesh"):
-    """Raise :class:`MeshError` naming what is wrong with a hull mesh; return it when usable.
+    """Check that a hull mesh is usable; raise :class:`MeshError` naming what is wrong.
 
-    Checks: finite vertices; degenerate (zero-area) triangles; open edges (edges used by only one
-    triangle) and non-manifold edges (used by more than two); inconsistent winding (an edge
+    Checks: finite vertices; degenerate (zero-area) triangles; open edges (edges used by only
+    one triangle) and non-manifold edges (used by more than two); inconsistent winding (an edge
     traversed twice in the same direction); inward normals (negative enclosed volume); units
-    (an extent over 1000 m or under 0.05 m suggests millimetres or kilometres)."""
+    (an extent over 1000 m or under 0.05 m suggests millimetres or kilometres).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Hull mesh in metres.
+    name : str, optional
+        Name used in the messages.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        ``mesh`` itself.
+    """
     v = np.asarray(mesh.vertices, float)
     f = np.asarray(mesh.faces)
     if len(f) == 0:

@@ -143,12 +143,24 @@ def _clip_below(loops, zw):
 
 
 def sections(mesh, x_stations, z_waterline):
-    """Submerged contours at each station (see the module docstring for the conventions).
+    """Submerged section contours at each station (conventions in the module docstring).
 
-    mesh: closed hull mesh in the hull frame; x_stations: (n,) positions along x [m];
-    z_waterline: hull-frame height of the (level) waterline [m] (the draft for an even keel).
-    Returns a list (one per station) of lists of (k, 2) arrays (y, z - z_waterline); a station
-    outside the hull or above the water gives an empty list."""
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed hull mesh in the hull frame (x forward, y port, z up).
+    x_stations : array_like, shape (n,)
+        Station positions along x [m].
+    z_waterline : float
+        Hull-frame height of the level waterline [m] (the draft for an even keel).
+
+    Returns
+    -------
+    list of list of ndarray
+        One list per station of (k, 2) contours (y, z - z_waterline) [m], counter-clockwise,
+        ordered starboard first; a station outside the hull or above the water gives an empty
+        list.
+    """
     x = np.atleast_1d(np.asarray(x_stations, float))
     zw = float(z_waterline)
     if not np.all(np.isfinite(x)):
@@ -164,8 +176,18 @@ def sections(mesh, x_stations, z_waterline):
 
 
 def section_properties(contour):
-    """Area, waterline beam and draft of one contour (k, 2) (z from the waterline): a check
-    that callers can use; area by the shoelace formula (positive for the documented
-    orientation)."""
+    """Area, waterline beam and draft of one contour (a check for callers).
+
+    Parameters
+    ----------
+    contour : array_like, shape (k, 2)
+        (y, z) points [m], z from the waterline (negative down), as from :func:`sections`.
+
+    Returns
+    -------
+    dict
+        ``area`` [m^2] by the shoelace formula (positive for the documented orientation),
+        ``beam`` (extent in y) [m] and ``draft`` (-min z) [m].
+    """
     c = np.asarray(contour, float)
     return {"area": _area(c), "beam": float(np.ptp(c[:, 0])), "draft": float(-c[:, 1].min())}

@@ -53,7 +53,7 @@ class SectionHydro:
 
     @property
     def modes(self):
-        """Generalised normals (3, p): n_y, n_z, y n_z - z n_y."""
+        """Generalised normals (3, p) at the panel midpoints: n_y, n_z, y n_z - z n_y [-, -, m]."""
         y, z = self.midpoints.T
         ny, nz = self.normals.T
         return np.stack([ny, nz, y * nz - z * ny])
@@ -175,11 +175,17 @@ def check_simple(polys):
 
     Parameters
     ----------
-    polys : list of (n, 2) arrays, closed (y, z) polygons [m].
+    polys : list of ndarray, shape (n, 2)
+        Closed (y, z) polygons [m].
+
+    Returns
+    -------
+    None
 
     Raises
     ------
     InputError
+        Naming the contour(s) that cross.
     """
     segs, owner, index = [], [], []
     for i, a in enumerate(polys):
