@@ -1,11 +1,11 @@
-"""Generate the ONR-like frigate pair of Lin & Kuang (2008, seed 000): the same underwater hull,
+"""Generate the ONR-like frigate pair of Lin & Kuang (2008): the same underwater hull,
 topsides tilted 10 deg inward (tumblehome) or outward (flared) above the calm waterline.
 
     python assets/meshes/make_frigates.py      # writes frigate_tumblehome.stl, frigate_flared.stl
 
-Underwater form (not the ONR offsets, which are not in the seed): L = 154 m, B = 18.8 m, T = 5.5 m
-(the ONR Tumblehome's main particulars), Lewis sections (mjship.strip.lewis) with the sectional
-area A(x) = C_M B T (1 - |xi|^n), n = C_P/(1 - C_P), C_B = 0.535, C_M = 0.83, and waterline beam
+Underwater form (not the ONR offsets, which the paper does not give): L = 154 m, B = 18.8 m,
+T = 5.5 m (the ONR Tumblehome's main particulars), Lewis sections (mjship.strip.lewis) with the
+sectional area A(x) = C_M B T (1 - |xi|^n), n = C_P/(1 - C_P), C_B = 0.535, C_M = 0.83, and waterline beam
 B(x) = B (1 - |xi|^2.4) (xi = 2x/L), constant draft. Above the waterline each side runs straight
 to the deck at z = D = 14.5 m, tilted 10 deg from the vertical (inward or outward); where a
 tumblehome side would cross the centreline near the ends its deck half-breadth is limited to

@@ -2,8 +2,8 @@
 
     python assets/hydrodb/capytaine/make_capytaine_dbs.py [pontoon] [wigley]
 
-pontoon_capytaine.nc: DYNING's 3 m test pontoon (seed 002 ch. 6; L 3.0, B 2.1, T 0.625, KG 0.800,
-k_xx = 0.337 B), all 6 DOF about G, 80 frequencies 0.1-14 rad/s (0.134 rad/s steps to 4, then
+pontoon_capytaine.nc: DYNING's 3 m test pontoon (Vredeveldt & Journee 1993, ch. 6; L 3.0, B 2.1,
+T 0.625, KG 0.800, k_xx = 0.337 B), all 6 DOF about G, 80 frequencies 0.1-14 rad/s (0.134 rad/s steps to 4, then
 0.2 rad/s) plus omega = inf, headings 0..pi in steps of pi/4 (about 35 s on 2 cores, 190 kB).
 Spacing and top frequency are set by Ogilvie's relation, A(omega) rebuilt from K(t) (2 %): with
 0.59 rad/s steps above 4 rad/s and the top at 12.5 rad/s the box's surge-pitch and yaw entries
