@@ -17,7 +17,24 @@ from mjship.hydrodb import matrix
 
 
 def encounter_frequency(omega, speed, beta, g):
-    """omega_e = omega - (omega^2/g) U cos(beta), deep water (Lee 1976 notation list)."""
+    """Encounter frequency in deep water, omega_e = omega - (omega^2/g) U cos(beta) (Lee 1976).
+
+    Parameters
+    ----------
+    omega : float or ndarray
+        Wave frequency [rad/s].
+    speed : float
+        Ship speed U along +x [m/s].
+    beta : float or ndarray
+        Wave direction [rad]: 0 towards +x (following seas), pi head seas.
+    g : float
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        omega_e [rad/s], signed.
+    """
     return omega - omega ** 2 / g * speed * np.cos(beta)
 
 
@@ -68,15 +85,42 @@ def _arrays(hdb, speeds, headings, have):
 
 def solve_rao(hdb, speeds=None, headings=None, extra_damping=None, extra_stiffness=None,
               linearizers=(), wave_amplitude=1.0, tol=1e-4, max_iter=200, relaxation=0.5):
-    """Coupled 6-DOF RAOs from a HydroDB (module docstring).
+    """Coupled 6-DOF RAOs from a HydroDB (equations in the module docstring).
 
-    speeds [m/s] and headings [rad] select from the HydroDB (default: all it has).
-    extra_damping / extra_stiffness: (6, 6) arrays (or None). linearizers: equivalent-linear
-    objects (module docstring), iterated for ``wave_amplitude`` [m] with under-relaxation
-    X <- relaxation X_new + (1 - relaxation) X (plain substitution oscillates near resonance when
-    the amplitude-dependent damping dominates).
-    Returns a Dataset with ``rao`` (forward_speed, omega, wave_direction, dof) complex,
-    ``encounter_omega``, ``iterations`` and ``converged`` (per cell), and the matrices used.
+    Solves [-omega_e^2 (M + A) - i omega_e (B + B_x + B_l) + C + C_x + C_l] X = F per cell,
+    with the equivalent-linear terms B_l, C_l iterated for ``wave_amplitude`` with
+    under-relaxation X <- relaxation X_new + (1 - relaxation) X (plain substitution oscillates
+    near resonance when the amplitude-dependent damping dominates). Cells with omega_e <= 0
+    (overtaking following waves) are not modelled and give NaN.
+
+    Parameters
+    ----------
+    hdb : xarray.Dataset
+        HydroDB (see :mod:`mjship.hydrodb`), coefficients about G.
+    speeds : array_like, optional
+        Forward speeds [m/s] to use; default all the HydroDB has.
+    headings : array_like, optional
+        Wave directions [rad] (0 towards +x, pi head seas); default all the HydroDB has.
+    extra_damping, extra_stiffness : array_like, shape (6, 6), optional
+        Added linear damping [SI, e.g. N s/m, N m s/rad] and stiffness [N/m, N m/rad].
+    linearizers : sequence, optional
+        Objects with ``damping(omega_e, amplitude) -> (k, 6, 6)`` and optionally
+        ``stiffness(omega_e, amplitude)``; ``amplitude`` the complex motion amplitudes (k, 6).
+    wave_amplitude : float, optional
+        Wave amplitude [m] for the linearisation, > 0.
+    tol : float, optional
+        Convergence tolerance on the relative change of |X|.
+    max_iter : int, optional
+        Iteration limit.
+    relaxation : float, optional
+        Under-relaxation factor in (0, 1].
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rao`` (forward_speed, omega, wave_direction, dof), complex, per unit wave amplitude
+        [m/m, rad/m] about G, time sign exp(-i omega_e t); coordinate ``encounter_omega``;
+        ``iterations`` and ``converged`` per cell; ``extra_damping`` and ``extra_stiffness``.
     """
     if wave_amplitude <= 0 or not np.isfinite(wave_amplitude):
         raise InputError("must be positive", field="wave_amplitude", value=wave_amplitude)
@@ -150,11 +194,25 @@ def _mat6(m, field):
 
 
 def point_motion(rao, points):
-    """Motion of body points: displacement, velocity, acceleration RAOs (complex, earth axes).
+    """Displacement, velocity and acceleration RAOs of body points.
 
-    points (p, 3) in the body frame relative to G [m]. Small-angle rigid-body kinematics,
-    u = X_t + X_r x r (Lee 1976 eqs 10, 13); velocity -i omega_e u, acceleration -omega_e^2 u.
-    Returns a Dataset over (forward_speed, omega, wave_direction, point, axis)."""
+    Small-angle rigid-body kinematics, u = X_t + X_r x r (Lee 1976 eqs 10, 13); velocity
+    -i omega_e u, acceleration -omega_e^2 u (time sign exp(-i omega_e t)).
+
+    Parameters
+    ----------
+    rao : xarray.Dataset
+        Result of :func:`solve_rao`.
+    points : array_like, shape (p, 3)
+        Points in the body frame relative to G [m].
+
+    Returns
+    -------
+    xarray.Dataset
+        ``displacement`` [m/m], ``velocity`` [m/s/m], ``acceleration`` [m/s^2/m], complex, over
+        (forward_speed, omega, wave_direction, point, axis), earth-frame axes x, y, z; coordinate
+        ``point_position``.
+    """
     r = np.atleast_2d(np.asarray(points, dtype=float))
     if r.shape[1] != 3:
         raise InputError("points must have shape (p, 3)", field="points", value=r.shape)
@@ -172,10 +230,28 @@ def point_motion(rao, points):
 
 
 def relative_motion(rao, points, g=None):
-    """Vertical motion of body points relative to the incident wave: s = z_point - eta(x, y)
-    (positive when the point rises above the local wave surface; Lee 1976 eq 11 with the
-    undisturbed incident wave, diffraction and radiated waves neglected as Lee says).
-    eta = exp(i k (x cos beta + y sin beta)) with x, y relative to G (the phase reference)."""
+    """Vertical motion of body points relative to the incident wave, s = z_point - eta(x, y).
+
+    Positive when the point rises above the local wave surface (Lee 1976 eq. 11 with the
+    undisturbed incident wave; diffraction and radiated waves neglected, as Lee does). The wave
+    is eta = exp(i k (x cos beta + y sin beta)), deep water k = omega^2/g, x, y relative to G
+    (the phase reference).
+
+    Parameters
+    ----------
+    rao : xarray.Dataset
+        Result of :func:`solve_rao`.
+    points : array_like, shape (p, 3)
+        Points in the body frame relative to G [m].
+    g : float, optional
+        Gravitational acceleration [m/s^2]; default the RAO's ``g`` attribute (9.81).
+
+    Returns
+    -------
+    xarray.DataArray
+        s per unit wave amplitude [m/m], complex, over (forward_speed, omega, wave_direction,
+        point).
+    """
     g = float(rao.attrs.get("g", 9.81)) if g is None else g
     pm = point_motion(rao, points)
     r = pm["point_position"].values
@@ -191,13 +267,27 @@ def relative_motion(rao, points, g=None):
 
 
 def response_spectrum(transfer, spectrum, spreading=None):
-    """Response spectrum S_R(omega) = sum_beta w(beta) |H(omega, beta)|^2 S(omega) over the wave
-    frequency (St. Denis & Pierson 1953; Lee 1976 eq 14).
+    """Response spectrum S_R(omega) = sum_beta w(beta) |H(omega, beta)|^2 S(omega).
 
-    transfer: complex DataArray with dims omega and wave_direction (others kept). spectrum: a
-    callable S(omega) [m^2 s/rad] (mjship.waves spectra are) or an array on transfer.omega.
-    spreading: optional weights over wave_direction summing to 1 (short-crested seas); without it
-    the transfer function must have a single wave_direction or the result keeps that dim."""
+    Over the wave frequency (St. Denis & Pierson 1953; Lee 1976 eq. 14).
+
+    Parameters
+    ----------
+    transfer : xarray.DataArray
+        Complex transfer function with dims omega and wave_direction (others kept), e.g. a
+        ``rao`` [unit/m].
+    spectrum : callable or array_like
+        Wave spectrum S(omega) [m^2 s/rad] as a callable (mjship.waves spectra are) or values on
+        ``transfer.omega``.
+    spreading : array_like, optional
+        Weights over wave_direction summing to 1 (short-crested seas); without it the result
+        keeps the wave_direction dim.
+
+    Returns
+    -------
+    xarray.DataArray
+        S_R [unit^2 s/rad] over the wave frequency omega.
+    """
     w = transfer["omega"].values
     S = np.asarray(spectrum(w) if callable(spectrum) else spectrum, dtype=float)
     if S.shape != w.shape:
@@ -214,8 +304,21 @@ def response_statistics(SR, encounter_omega=None):
     """Moments and Rayleigh statistics of a response spectrum over omega (Lee 1976 eqs 14-17).
 
     m0 = int S_R d omega; m2 uses the encounter frequency (the response oscillates at omega_e),
-    m2 = int omega_e^2 S_R d omega. Returns a Dataset with m0, m2, rms, average, significant
-    (2 sqrt(m0): the average of the 1/3 highest amplitudes), one_tenth and Tz = 2 pi sqrt(m0/m2).
+    m2 = int omega_e^2 S_R d omega.
+
+    Parameters
+    ----------
+    SR : xarray.DataArray
+        Response spectrum with dim omega [unit^2 s/rad], e.g. from :func:`response_spectrum`.
+    encounter_omega : xarray.DataArray, optional
+        omega_e [rad/s] broadcastable to ``SR``; default omega (zero speed).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``m0`` [unit^2], ``m2`` [unit^2 rad^2/s^2], ``rms``, ``average``, ``significant``
+        (2 sqrt(m0), the mean of the 1/3 highest amplitudes), ``one_tenth`` [unit] and
+        ``Tz`` = 2 pi sqrt(m0/m2) [s].
     """
     w = SR["omega"].values
     we = SR["omega"] if encounter_omega is None else encounter_omega

@@ -53,12 +53,43 @@ def make_hydrodb(omega, wave_direction, added_mass, radiation_damping, froude_kr
                  diffraction, hydrostatic_stiffness, inertia_matrix, added_mass_inf=None,
                  rho=RHO_SEA, g=G, rotation_center=(0.0, 0.0, 0.0), forward_speed=0.0,
                  encounter_omega=None, rotation_center_frame="hull", attrs=None):
-    """Build a HydroDB from matrices in the usual index order.
+    """Build a HydroDB from matrices in the usual index order [i, j] = (force i, motion j).
 
-    ``added_mass``/``radiation_damping``: (n_omega, 6, 6) with [..., i, j] = A_ij (force i, motion
-    j) at zero speed, or (n_omega, n_dir, 6, 6) with forward speed (then ``encounter_omega``
-    (n_omega, n_dir) is required). ``froude_krylov``/``diffraction``: complex (n_omega, n_dir, 6).
-    ``hydrostatic_stiffness``, ``inertia_matrix``: (6, 6) [i, j]; ``added_mass_inf`` (6, 6).
+    Parameters
+    ----------
+    omega : array_like, shape (n_omega,)
+        Wave frequencies [rad/s].
+    wave_direction : array_like, shape (n_dir,)
+        Wave directions [rad]: 0 towards +x (following seas), pi head seas.
+    added_mass, radiation_damping : array_like
+        A_ij [kg, kg m, kg m^2] and B_ij [kg/s, ...]: (n_omega, 6, 6) at zero speed, or
+        (n_omega, n_dir, 6, 6) with forward speed (then ``encounter_omega`` is required).
+    froude_krylov, diffraction : array_like, shape (n_omega, n_dir, 6)
+        Complex excitation per unit wave amplitude [N/m, N m/m], time sign exp(-i omega t);
+        their sum is stored as ``excitation_force``.
+    hydrostatic_stiffness, inertia_matrix : array_like, shape (6, 6)
+        C_ij and M_ij [SI].
+    added_mass_inf : array_like, shape (6, 6), optional
+        A(omega -> inf) for the Cummins equation.
+    rho : float, optional
+        Water density [kg/m^3].
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+    rotation_center : array_like, shape (3,), optional
+        Point the moments and rotations refer to [m] (G for mjship).
+    forward_speed : float, optional
+        Ship speed [m/s].
+    encounter_omega : array_like, shape (n_omega, n_dir), optional
+        Encounter frequency [rad/s] of each cell (required with 4-D radiation data).
+    rotation_center_frame : str, optional
+        Frame of ``rotation_center`` ("hull" or "capytaine mesh").
+    attrs : dict, optional
+        Extra dataset attributes.
+
+    Returns
+    -------
+    xarray.Dataset
+        The HydroDB (layout in the module docstring).
     """
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
@@ -121,17 +152,43 @@ def _base_attrs(rho, g, rotation_center, frame):
 
 
 def matrix(ds, name):
-    """Numpy array of a radiation variable with the last two axes [i, j] = (influenced, radiating),
-    i.e. A_ij as in the equations of motion; leading axes follow the dataset's other dims."""
+    """Numpy array of a radiation variable with the last two axes [i, j] = (influenced, radiating).
+
+    That is A_ij as in the equations of motion; the leading axes follow the dataset's other dims.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        HydroDB.
+    name : str
+        Variable name, e.g. "added_mass", "radiation_damping", "inertia_matrix".
+
+    Returns
+    -------
+    ndarray, shape (..., 6, 6)
+    """
     da = ds[name]
     lead = [d for d in da.dims if d not in ("influenced_dof", "radiating_dof")]
     return da.transpose(*lead, "influenced_dof", "radiating_dof").values
 
 
 def stack_speeds(dbs):
-    """Stack HydroDBs of several forward speeds along a ``forward_speed`` dimension (zero-speed
-    radiation data are broadcast over wave_direction; encounter_omega filled with omega).
-    Built from numpy arrays in one go: per-variable xarray updates cost more than the physics."""
+    """Stack HydroDBs of several forward speeds along a ``forward_speed`` dimension.
+
+    Zero-speed radiation data are broadcast over wave_direction and encounter_omega is filled
+    with omega. Built from numpy arrays in one go (per-variable xarray updates cost more than the
+    physics); the other variables, coordinates and attributes come from the first dataset.
+
+    Parameters
+    ----------
+    dbs : sequence of xarray.Dataset
+        HydroDBs on the same omega and wave_direction grids, one per speed.
+
+    Returns
+    -------
+    xarray.Dataset
+        HydroDB with dims (forward_speed, omega, wave_direction, ...).
+    """
     if not dbs:
         raise InputError("needs at least one HydroDB", field="dbs", value=dbs)
     first = dbs[0]
@@ -167,7 +224,20 @@ def stack_speeds(dbs):
 
 
 def save_hydrodb(ds, path):
-    """Write a HydroDB to netCDF4 (h5netcdf), complex values split as Capytaine does."""
+    """Write a HydroDB to netCDF4 (h5netcdf), complex values split as Capytaine does.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        HydroDB.
+    path : str or Path
+        Output file.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     ds = separate_complex_values(ds)
     for c in ("radiating_dof", "influenced_dof"):
         if c in ds.coords:
@@ -188,8 +258,24 @@ def _attr_value(v):
 def load_hydrodb(path):
     """Read a HydroDB written by :func:`save_hydrodb` or by Capytaine (``export_dataset``).
 
-    Normalises a Capytaine file to the HydroDB layout: complex values merged, radiation variables
-    transposed to (..., radiating_dof, influenced_dof), rho, g and rotation_center copied to attrs.
+    Normalises a Capytaine file to the HydroDB layout (see :func:`normalise`): complex values
+    merged, radiation variables transposed to (..., radiating_dof, influenced_dof), rho, g and
+    rotation_center copied to attrs.
+
+    Parameters
+    ----------
+    path : str or Path
+        netCDF file (netCDF4, or netCDF3 as a fallback).
+
+    Returns
+    -------
+    xarray.Dataset
+        HydroDB.
+
+    Raises
+    ------
+    InputError
+        If the file is missing or unreadable, or lacks required variables.
     """
     path = Path(path)
     if not path.exists():
@@ -206,7 +292,25 @@ def load_hydrodb(path):
 
 
 def normalise(ds, source="<dataset>"):
-    """Bring a Capytaine (or mjship) dataset to the HydroDB layout (see :func:`load_hydrodb`)."""
+    """Bring a Capytaine (or mjship) dataset to the HydroDB layout.
+
+    Merges complex values, checks the rigid-body DOF names, orders the dims, moves an
+    omega = inf row to ``added_mass_inf`` and drops omega = 0 / inf rows, and fills ``rho``,
+    ``g``, ``rotation_center``, ``rotation_center_frame``, ``time_convention`` and
+    ``forward_speed`` (0) where absent.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset with at least added_mass, radiation_damping, excitation_force.
+    source : str, optional
+        Name of the source, for messages and the ``source_file`` attribute.
+
+    Returns
+    -------
+    xarray.Dataset
+        HydroDB.
+    """
     path = source
     ds = merge_complex_values(ds)
     missing = [v for v in REQUIRED if v not in ds]
@@ -256,8 +360,19 @@ def normalise(ds, source="<dataset>"):
 
 
 def separate_complex_values(ds):
-    """Complex variables -> real arrays with a leading ``complex`` dim ("re", "im") (Capytaine's
-    convention, capytaine.io.xarray.separate_complex_values)."""
+    """Complex variables to real arrays with a leading ``complex`` dim ("re", "im").
+
+    Capytaine's convention (capytaine.io.xarray.separate_complex_values).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+
+    Returns
+    -------
+    xarray.Dataset
+        A copy with every complex variable split.
+    """
     ds = ds.copy()
     for name in list(ds.data_vars):
         da = ds[name]
@@ -269,7 +384,18 @@ def separate_complex_values(ds):
 
 
 def merge_complex_values(ds):
-    """Inverse of :func:`separate_complex_values`."""
+    """Inverse of :func:`separate_complex_values`.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset whose variables may carry a ``complex`` dim ("re", "im").
+
+    Returns
+    -------
+    xarray.Dataset
+        ``ds`` itself when it has no ``complex`` dim, else a copy with complex variables.
+    """
     if "complex" not in ds.dims and "complex" not in ds.coords:
         return ds
     ds = ds.copy()
@@ -287,21 +413,59 @@ def merge_complex_values(ds):
 # -- moving coefficients between reference points ------------------------------------------
 
 def skew(d):
+    """Skew-symmetric cross-product matrix, skew(d) @ v = d x v.
+
+    Parameters
+    ----------
+    d : array_like, shape (3,)
+        Vector.
+
+    Returns
+    -------
+    ndarray, shape (3, 3)
+    """
     return np.array([[0, -d[2], d[1]], [d[2], 0, -d[0]], [-d[1], d[0], 0]])
 
 
 def transfer_matrix(d):
-    """T with nu_P = T nu_G for the point P = G + d (v_P = v_G + omega x d); a 6x6 matrix about
-    P becomes T^T M T about G and a wrench F_P becomes T^T F_P (moment + d x F)."""
+    """Rigid-body transfer matrix T with nu_P = T nu_G for the point P = G + d.
+
+    v_P = v_G + omega x d; a 6x6 matrix about P becomes T^T M T about G and a wrench F_P
+    becomes T^T F_P (moment + d x F).
+
+    Parameters
+    ----------
+    d : array_like, shape (3,)
+        Offset of P from G [m].
+
+    Returns
+    -------
+    ndarray, shape (6, 6)
+    """
     T = np.eye(6)
     T[:3, 3:] = -skew(d)
     return T
 
 
 def offset_to_g(ds, ship):
-    """d = rotation_center - G, both in one frame: mjship strip databases give G in the hull
-    frame; Capytaine files in the mesh frame, taken as the earth frame at equilibrium (calm
-    waterline z = 0), where G is at (x_G, y_G, KG - draft)."""
+    """Offset d = rotation_center - G of a HydroDB, both in one frame.
+
+    mjship strip databases give the rotation centre in the hull frame; Capytaine files in the
+    mesh frame, taken as the earth frame at equilibrium (calm waterline z = 0), where G is at
+    (x_G, y_G, KG - draft).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        HydroDB with ``rotation_center`` and ``rotation_center_frame`` attributes.
+    ship : mjship.ship.Ship
+        Ship with ``cog`` (hull frame) [m] and ``draft`` [m].
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        d [m].
+    """
     rc = np.asarray(ds.attrs.get("rotation_center", np.zeros(3)), float).reshape(3)
     frame = str(ds.attrs.get("rotation_center_frame", "capytaine mesh"))
     g = np.asarray(ship.cog, float).copy()

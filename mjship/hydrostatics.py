@@ -73,18 +73,27 @@ class Hydrostatics:
 
     @property
     def lcb(self):
+        """Longitudinal centre of buoyancy, hull-frame x of B [m]."""
         return float(self.cob[0])
 
     @property
     def lcf(self):
+        """Longitudinal centre of flotation, hull-frame x of F [m]."""
         return float(self.cof[0])
 
     @property
     def tpc(self):
-        """Mass per unit immersion [kg/m] (rho A_w)."""
+        """Mass per unit immersion rho A_w [kg/m] (per metre, not per centimetre)."""
         return self.rho * self.waterplane_area
 
     def as_dict(self):
+        """All fields as plain Python values (arrays as lists), e.g. for JSON.
+
+        Returns
+        -------
+        dict
+            Field name -> float or list, in the units of the class docstring.
+        """
         out = {}
         for k, v in self.__dict__.items():
             out[k] = v.tolist() if isinstance(v, np.ndarray) else float(v)
@@ -92,9 +101,36 @@ class Hydrostatics:
 
 
 def hydrostatics(mesh, draft, heel=0.0, trim=0.0, rho=RHO_SEA, g=G, kg=None):
-    """Hydrostatic properties of ``mesh`` (closed, hull frame) floating at ``draft`` [m] at
-    midships with ``heel`` and ``trim`` [rad] (see the module docstring for the position);
-    ``kg`` [m] (height of G above the keel) adds GM."""
+    """Hydrostatic properties of a hull floating at a given draft, heel and trim.
+
+    The hull point (0, 0, draft) lies in the calm water plane (see the module docstring).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed hull mesh in the hull frame (x forward, y port, z up, keel at z = 0) [m].
+    draft : float
+        Draft at midships (x = 0) [m].
+    heel : float, optional
+        Heel = Euler roll [rad], positive lifts the port side.
+    trim : float, optional
+        Trim = Euler pitch [rad], positive bow down.
+    rho : float, optional
+        Water density [kg/m^3].
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+    kg : float, optional
+        Height of G above the keel [m]; adds ``gm_t`` and ``gm_l``.
+
+    Returns
+    -------
+    Hydrostatics
+
+    Raises
+    ------
+    InputError
+        If the hull is out of the water at this draft.
+    """
     draft = _check_finite("draft", draft)
     heel, trim = _check_finite("heel", heel), _check_finite("trim", trim)
     rho, g = _check_positive("rho", rho), _check_positive("g", g)
@@ -234,12 +270,34 @@ def _check_mass(v, f, mass, rho):
 
 
 def equilibrium(mesh, mass, cog=None, rho=RHO_SEA, heel=0.0, g=G, free_trim=True):
-    """Equilibrium of the hull of ``mass`` [kg] with centre of gravity ``cog`` (3,) (hull frame)
-    at a fixed ``heel`` [rad]: displacement = mass and, with free trim, B and G on one vertical
-    (LCB = LCG in the upright case). ``cog`` None: upright at zero trim (only the draft).
-    Returns an :class:`Equilibrium` (draft at midships, trim bow-down positive). Solved by Newton
-    on exact volumes to round-off (residuals 1e-13 relative), so the draft is exact to far below
-    a millimetre for the mesh."""
+    """Free-floating equilibrium of the hull at a fixed heel.
+
+    Displacement = mass and, with free trim, B and G on one vertical (LCB = LCG in the upright
+    case). Solved by Newton on exact volumes to round-off (residuals 1e-13 relative), so the
+    draft is exact to far below a millimetre for the mesh.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed hull mesh in the hull frame (x forward, y port, z up, keel at z = 0) [m].
+    mass : float
+        Ship mass [kg], below the mass of the fully immersed hull.
+    cog : array_like, shape (3,), optional
+        Centre of gravity G in the hull frame [m]; None: upright at zero trim (only the draft).
+    rho : float, optional
+        Water density [kg/m^3].
+    heel : float, optional
+        Fixed heel [rad].
+    g : float, optional
+        Gravitational acceleration [m/s^2] (not used by the solution).
+    free_trim : bool, optional
+        Solve for the trim as well as the sinkage.
+
+    Returns
+    -------
+    Equilibrium
+        Draft at midships [m], trim [rad] bow-down positive, z_g, GZ, KN, ...
+    """
     v, f = _mesh_arrays(mesh)
     rho = _check_positive("rho", rho)
     mass = _check_mass(v, f, mass, rho)
@@ -273,11 +331,24 @@ class GZCurve:
 
     @property
     def moment(self):
+        """Righting moment rho g V GZ at each heel [N m]."""
         return self.rho * self.g * self.volume * self.gz
 
     def heel_for_moment(self, heeling_moment):
-        """Smallest positive heel [rad] where the righting moment equals ``heeling_moment``
-        [N m] (linear interpolation between the computed heels; NaN if never reached)."""
+        """Smallest positive heel at which the righting moment equals a heeling moment.
+
+        Linear interpolation between the computed heels.
+
+        Parameters
+        ----------
+        heeling_moment : float
+            Heeling moment [N m].
+
+        Returns
+        -------
+        float
+            Heel [rad]; NaN if never reached on the curve.
+        """
         m = self.moment - heeling_moment
         idx = np.nonzero((m[:-1] <= 0) & (m[1:] > 0) | (m[:-1] > 0) & (m[1:] <= 0))[0]
         idx = idx[self.heel[idx] >= 0]
@@ -288,10 +359,33 @@ class GZCurve:
 
 
 def gz_curve(mesh, mass, cog, heels, rho=RHO_SEA, free_trim=True, g=G):
-    """GZ and KN at the heels [rad] (any range, e.g. 0..pi/2) for the hull of ``mass`` [kg] with
-    G at ``cog`` (hull frame): at each heel the hull sinks (and trims, with ``free_trim``) to
-    keep displacement = mass and LCB = LCG, then GZ = the horizontal lever between G and B about
-    the earth x axis, positive righting. Each heel starts from the previous one's solution."""
+    """GZ and KN curves with free sinkage (and trim) over heel.
+
+    At each heel the hull sinks (and trims, with ``free_trim``) to keep displacement = mass and
+    LCB = LCG, then GZ is the horizontal lever between G and B about the earth x axis, positive
+    righting (Rawson & Tupper). Each heel starts from the previous one's solution.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed hull mesh in the hull frame (x forward, y port, z up, keel at z = 0) [m].
+    mass : float
+        Ship mass [kg].
+    cog : array_like, shape (3,)
+        Centre of gravity G in the hull frame [m].
+    heels : array_like
+        Heel angles [rad] (any range, e.g. 0 .. pi/2).
+    rho : float, optional
+        Water density [kg/m^3].
+    free_trim : bool, optional
+        Let the hull trim freely.
+    g : float, optional
+        Gravitational acceleration [m/s^2] (for the righting moment).
+
+    Returns
+    -------
+    GZCurve
+    """
     v, f = _mesh_arrays(mesh)
     rho = _check_positive("rho", rho)
     mass = _check_mass(v, f, mass, rho)
@@ -311,12 +405,36 @@ def gz_curve(mesh, mass, cog, heels, rho=RHO_SEA, free_trim=True, g=G):
 
 
 def cross_curves(mesh, masses, heels, lcg=0.0, rho=RHO_SEA, free_trim=True, g=G):
-    """Cross curves of stability: KN [m] (masses (n,), heels (k,)) -> (n, k) array.
+    """Cross curves of stability: KN for several displacements and heels.
 
     KN is the righting lever about the keel point K, the GZ of a G placed at K's height:
-    cog = (lcg, 0, 0), so GZ = KN - KG sin(phi) for any KG on the centreline (Vredeveldt & Journee
-    1993, eqs 24-29, interpolate in such tables). With free trim the trim balance uses this G; a real KG moves
-    the trimmed waterline only through the trim (second order at small trim)."""
+    cog = (lcg, 0, 0), so GZ = KN - KG sin(phi) for any KG on the centreline (Vredeveldt &
+    Journee 1993, eqs 24-29, interpolate in such tables). With free trim the trim balance uses
+    this G; a real KG moves the trimmed waterline only through the trim (second order at small
+    trim).
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Closed hull mesh in the hull frame (x forward, y port, z up, keel at z = 0) [m].
+    masses : array_like, shape (n,)
+        Ship masses [kg].
+    heels : array_like, shape (k,)
+        Heel angles [rad].
+    lcg : float, optional
+        Longitudinal position of G, hull-frame x [m].
+    rho : float, optional
+        Water density [kg/m^3].
+    free_trim : bool, optional
+        Let the hull trim freely.
+    g : float, optional
+        Gravitational acceleration [m/s^2].
+
+    Returns
+    -------
+    ndarray, shape (n, k)
+        KN [m].
+    """
     masses = np.atleast_1d(np.asarray(masses, float))
     cog = np.array([float(lcg), 0.0, 0.0])
     return np.array([gz_curve(mesh, m, cog, heels, rho=rho, free_trim=free_trim, g=g).gz
@@ -324,8 +442,9 @@ def cross_curves(mesh, masses, heels, lcg=0.0, rho=RHO_SEA, free_trim=True, g=G)
 
 
 def stiffness_matrix(ship_or_mesh, mass=None, cog=None, draft=None, trim=0.0, rho=None, g=None):
-    """6x6 hydrostatic restoring matrix about G at the upright floating position, in the
-    definition and sign convention of Capytaine 3.0 (``compute_hydrostatic_stiffness`` for rigid
+    """6x6 hydrostatic restoring matrix about G at the upright floating position.
+
+    Definition and sign convention of Capytaine 3.0 (``compute_hydrostatic_stiffness`` for rigid
     dofs with rotation centre c = G; rows = influenced dof, columns = radiating dof, order
     surge..yaw):
 
@@ -335,9 +454,32 @@ def stiffness_matrix(ship_or_mesh, mass=None, cog=None, draft=None, trim=0.0, rh
         C55 = rho g [int_wp (x - x_c)^2 dA + V (z_B - z_c)] - m g (z_G - z_c),
         C46 = -rho g V (x_B - x_c) + m g (x_G - x_c),  C56 = -rho g V (y_B - y_c) + m g (y_G - y_c)
 
-    (earth axes at the floating position; the m g terms vanish about G). So C44 = rho g V GM_T and
-    C55 = rho g V GM_L at equilibrium. Accepts a Ship (uses its mesh, mass, cog, draft, trim, rho,
-    g) or a mesh with the keywords."""
+    (earth axes at the floating position; the m g terms vanish about G). So C44 = rho g V GM_T
+    and C55 = rho g V GM_L at equilibrium.
+
+    Parameters
+    ----------
+    ship_or_mesh : mjship.ship.Ship or trimesh.Trimesh
+        A Ship (its mesh, mass, cog, draft, trim, rho and g are used unless given here) or a
+        closed hull mesh in the hull frame.
+    mass : float, optional
+        Ship mass [kg] (required for a bare mesh).
+    cog : array_like, shape (3,), optional
+        Centre of gravity in the hull frame [m] (required for a bare mesh).
+    draft : float, optional
+        Draft at midships [m] (required for a bare mesh).
+    trim : float, optional
+        Trim [rad], bow down positive.
+    rho : float, optional
+        Water density [kg/m^3]; default the Ship's or 1025.
+    g : float, optional
+        Gravitational acceleration [m/s^2]; default the Ship's or 9.81.
+
+    Returns
+    -------
+    ndarray, shape (6, 6)
+        C [N/m, N, N m/rad] about G, earth axes.
+    """
     if hasattr(ship_or_mesh, "mesh") and hasattr(ship_or_mesh, "cog"):
         s = ship_or_mesh
         mesh = s.mesh
