@@ -1,10 +1,10 @@
-"""Real-time factor of the core step loop (issue 2).
+"""Real-time factor of the core step loop.
 
 600 s of simulated roll decay at dt = 0.02 s (30 000 steps, recorded every 0.1 s) of the box barge:
   1. linear plugins: linear hydrostatics, constant added mass, linear + quadratic damping;
   2. body-nonlinear hydrostatics on a ~2000-face hull, with the same added mass and damping.
 Prints the wall time, the real-time factor (simulated s per wall s) and the time per step.
-Aim (issue 2): linear >= 2000x, body-nonlinear >= 200x on one core here.
+Aim: linear >= 2000x, body-nonlinear >= 200x on one core here.
 """
 import time
 

@@ -1,4 +1,4 @@
-"""Timing of the geometry hot paths (issue 2): wetted-surface pressure integration on a ~2000-face
+"""Timing of the geometry hot paths: wetted-surface pressure integration on a ~2000-face
 hull per call, and the hydrostatics routines. Prints microseconds per call and ratios.
 
     python benchmarks/bench_geometry.py [--faces-nx 45] [--repeat 2000]
@@ -43,7 +43,7 @@ def main():
     pos = np.array([0.0, 0.0, cog[2] - T])
     ve = body @ R.T + pos
     ws = WettedSurface(body, faces)
-    k, amp, om = 2 * np.pi / 80.0, 1.0, np.sqrt(9.81 * 2 * np.pi / 80.0)
+    k, amp = 2 * np.pi / 80.0, 1.0
     eta = lambda x, y: amp * np.cos(k * x)                                     # noqa: E731
     p_wave = lambda p: RHO * G * (amp * np.exp(k * np.minimum(p[:, 2], 0)) * np.cos(k * p[:, 0])
                                   - p[:, 2])                                 # noqa: E731

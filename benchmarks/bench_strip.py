@@ -1,6 +1,6 @@
 """Strip-theory timing: Wigley hull (L 100, B 16, T 6 m), 21 stations, 28 frequencies, 10 headings,
 2 speeds, all 6 DOF, coefficients + RAOs; and Capytaine's time for the zero-speed part on an
-~800-panel mesh. Prints wall times and their ratio (issue 4 aims at < 0.5 s for the strip job).
+~800-panel mesh. Prints wall times and their ratio (the aim is < 0.5 s for the strip job).
 
     python benchmarks/bench_strip.py [--no-capytaine] [--method closefit|lewis] [--grid N | --exact]
                                      [--panels P]

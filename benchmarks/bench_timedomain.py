@@ -1,4 +1,4 @@
-"""Real-time factors of the Cummins time domain (issue 5), one core.
+"""Real-time factors of the Cummins time domain, one core.
 
     python benchmarks/bench_timedomain.py [--hours 3] [--dt 0.04]
 
@@ -11,7 +11,7 @@
 Prints simulated seconds per wall second (real-time factor) and the per-step cost, and the CPU
 time (time.process_time) of each whole run beside it (the machine is shared). dt 0.04 s: the
 state-space fit of the pontoon database (to 14 rad/s) has its fastest mode at 14 rad/s, which
-admits dt <= 0.045 s (10 steps per period, plugins/radiation.py).
+admits dt <= 0.045 s (10 steps per period, the radiation plugin mjship.plugins.radiation).
 """
 from __future__ import annotations
 

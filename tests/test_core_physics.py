@@ -1,4 +1,4 @@
-"""Issue 2's physics checks of the step loop with the hydrostatic plugins on real ship files."""
+"""Physics checks of the step loop with the hydrostatic plugins on real ship files."""
 import math
 
 import numpy as np
@@ -35,7 +35,7 @@ def run(ship, text):
 
 
 def test_free_decay_periods_linear_restoring():
-    """Heave and roll periods 2 pi sqrt((M + A)/C) to 0.1 % (issue 2). C from the hydrostatics
+    """Heave and roll periods 2 pi sqrt((M + A)/C) to 0.1 %. C from the hydrostatics
     module (C33 = rho g A_wp, C44 = rho g V GM); the time step makes the Euler period error
     (omega dt)^2/24 < 1e-5."""
     ship = Ship.from_toml_text(BOX.format(res=""), file="box.toml")
@@ -74,7 +74,7 @@ def test_nonlinear_hydrostatics_small_amplitude_matches_linear():
 
 @pytest.mark.parametrize("heel_target_deg", [12.0, 35.0])
 def test_steady_heeling_moment_gives_gz_heel(heel_target_deg):
-    """Issue 2: with body-nonlinear hydrostatics a steady heeling moment M settles at the heel
+    """With body-nonlinear hydrostatics a steady heeling moment M settles at the heel
     where m g GZ(phi) = M (free sinkage and trim), to 0.2 deg. 35 deg is past deck-edge
     immersion of the box (atan(2 * 4 / 16) = 26.6 deg), where GZ is no longer wall-sided."""
     ship = Ship.from_toml_text(BOX.format(res=""), file="box.toml")

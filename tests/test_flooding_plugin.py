@@ -55,8 +55,8 @@ name = "nonlinear_hydrostatics"
 @pytest.mark.parametrize("mode", ["quasi_static", "pendulum"])
 def test_static_heel_matches_residual_gz(tmp_path, mode):
     """Water frozen in one wing tank: the simulated ship settles at the heel where the residual
-    GZ curve (ship + floodwater with its free surface, seed eq. 26) crosses zero; two independent
-    paths (MuJoCo bodies + wetted-hull pressure vs gz_curve + compartment centres)."""
+    GZ curve (ship + floodwater with its free surface, Vredeveldt & Journee 1993 eq. 26) crosses
+    zero; two independent paths (MuJoCo bodies + wetted-hull pressure vs gz_curve + compartment centres)."""
     ds, sim = _run(tmp_path, PONTOON_STATIC, f"""
 [[plugins]]
 name = "damping"

@@ -1,4 +1,4 @@
-"""Exact clipping and wetted-surface integrals (issue 2 item 3)."""
+"""Exact clipping and wetted-surface integrals."""
 import numpy as np
 import pytest
 

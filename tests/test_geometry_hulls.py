@@ -1,4 +1,4 @@
-"""Hull generators and mesh checks (issue 2, items 2-3)."""
+"""Hull generators and mesh checks."""
 import numpy as np
 import pytest
 import trimesh

@@ -1,4 +1,4 @@
-"""Section contours at stations (issue 2 item 3, for strip theory)."""
+"""Section contours at stations (for strip theory)."""
 import numpy as np
 import pytest
 

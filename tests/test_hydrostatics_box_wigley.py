@@ -1,4 +1,4 @@
-"""Hydrostatics against closed forms, an independent 2-D slicing and Capytaine (issue 2 item 4)."""
+"""Hydrostatics against closed forms, an independent 2-D slicing and Capytaine."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,4 @@
-"""`mjship hydrostatics` command (issue 2 item 4)."""
+"""`mjship hydrostatics` command."""
 import json
 
 import numpy as np

@@ -1,5 +1,5 @@
 """A steady heeling moment balanced by the pressure wrench on the wetted mesh gives the heel read
-off the GZ curve (issue 2, "steady heel from GZ"; the simulation test is the core's, this is the
+off the GZ curve ("steady heel from GZ"; the simulation test is the core's, this is the
 static counterpart through the plugins' hot path)."""
 import numpy as np
 import pytest

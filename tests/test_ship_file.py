@@ -1,6 +1,4 @@
 """Ship files: parsing, mass properties from draft or displacement, clear errors."""
-import math
-
 import numpy as np
 import pytest
 

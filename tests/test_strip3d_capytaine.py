@@ -1,7 +1,7 @@
 """Strip theory against Capytaine (3-D BEM) on a small Wigley hull at zero speed in head seas,
 using the stored Capytaine fixture (assets/hydrodb/capytaine/wigley_capytaine.nc, L 10, B 1, T 0.625 m,
 KG 0.5 m, k_yy = 0.25 L; ~500 panels) so that no BEM runs here. The full-size side-by-side check
-is ``mjship validate strip_wigley_vs_capytaine``. Tolerances as issue 4: strip theory lacks the
+is ``mjship validate strip_wigley_vs_capytaine``. Tolerances as there: strip theory lacks the
 3-D end effects, 5 % for lambda/L >= 2 and 10 % for 1 <= lambda/L < 2."""
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""DYNING test pontoon (seed 002 ch. 6, Table 6.1; 3 x 2.1 x 0.625 m, KG 0.8 m, k_xx = 0.337 B)
+"""DYNING test pontoon (Vredeveldt & Journee 1993, Table 6.1; 3 x 2.1 x 0.625 m, KG 0.8 m, k_xx = 0.337 B)
 in beam waves with Lewis sections as SEAWAY: natural roll period, long-wave sway and roll, the
 table as SEAWAY computed it (relative-motion loads with relative roll), and why exact potential
 flow cannot give its short-wave roll. The full comparison is ``mjship validate
@@ -33,8 +33,8 @@ def test_natural_roll_period_and_long_waves(setup):
     ref, model, M = setup
     w = ref[:, 0]
     db = model.hydrodb(w, [np.pi / 2], 0.0, inertia_matrix=M)
-    B, wn = critical_roll_damping(db, 0.05)       # seed 002: kappa = 0.05
-    assert 2 * np.pi / wn == pytest.approx(5.139, rel=0.01)    # seed 002: T_phi = 5.139 s
+    B, wn = critical_roll_damping(db, 0.05)       # Vredeveldt & Journee: kappa = 0.05
+    assert 2 * np.pi / wn == pytest.approx(5.139, rel=0.01)    # Vredeveldt & Journee: T_phi = 5.139 s
     r = solve_rao(db, extra_damping=B)["rao"].isel(forward_speed=0, wave_direction=0)
     sway = np.abs(r.sel(dof="Sway").values)
     roll = np.degrees(np.abs(r.sel(dof="Roll").values))

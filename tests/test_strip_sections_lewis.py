@@ -1,4 +1,5 @@
-"""Lewis mapping: the mapped contour reproduces B, T and sigma; clamping follows seed 002."""
+"""Lewis mapping: the mapped contour reproduces B, T and sigma; clamping follows DYNING
+(Vredeveldt & Journee 1993)."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,5 @@
-"""Body-nonlinear excitation (plugins/froude_krylov.py) against the linear model.
+"""Body-nonlinear excitation (the froude_krylov plugin, mjship.plugins.froude_krylov) against the
+linear model.
 
 Small waves: hydrostatic + Froude-Krylov pressure on the instantaneous wetted mesh plus linear
 diffraction reproduces the linear model (C eta + F_FK + F_diff with the box's exact stiffness).

@@ -26,7 +26,8 @@ def setup():
     C = ds["hydrostatic_stiffness"].transpose("influenced_dof", "radiating_dof").values
     ship = td.linear_ship_for_hydrodb(ds, hulls.box(3.0, 2.1, 1.25), 0.625, length=3.0,
                                       beam=2.1, depth=1.25)
-    # DYNING's linear roll damping kappa = 0.05 (seed 002 ch. 6): B44 = 2 kappa sqrt(C44 I44')
+    # DYNING's linear roll damping kappa = 0.05 (Vredeveldt & Journee 1993, ch. 6):
+    # B44 = 2 kappa sqrt(C44 I44')
     Bx = np.zeros(6)
     Bx[3] = 2 * 0.05 * np.sqrt(C[3, 3] * (ship.inertia[0, 0] + 130.0))
     return ds, C, ship, Bx

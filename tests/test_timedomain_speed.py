@@ -1,6 +1,6 @@
 """Forward speed in the Cummins time domain: STF's speed terms on the zero-speed kernel
-(plugins/radiation.py, speed_terms = "stf") against mjship's strip theory at speed (STF 1970,
-mjship.strip.strip3d): Wigley hull, head seas, Fn 0.2.
+(the radiation plugin mjship.plugins.radiation, speed_terms = "stf") against mjship's strip
+theory at speed (STF 1970, mjship.strip.strip3d): Wigley hull, head seas, Fn 0.2.
 """
 import numpy as np
 import pytest

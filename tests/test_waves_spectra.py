@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 from scipy import special
 
-from mjship.conventions import G
 from mjship.errors import InputError
 from mjship.waves import sea_from_config
 from mjship.waves.spectra import (Bretschneider, Jonswap, PiersonMoskowitz, TabulatedSpectrum,
