@@ -1,5 +1,5 @@
 """Generated records: 3-hour Hs and Welch spectrum against the target within sampling error,
-long- and short-crested, reproducibility from the seed, no short repetition period, directional
+long- and short-crested, reproducibility from the random seed, no short repetition period, directional
 sampling, and measured CSV records turned into components."""
 import numpy as np
 import pytest
