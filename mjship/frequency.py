@@ -126,55 +126,87 @@ def solve_rao(hdb, speeds=None, headings=None, extra_damping=None, extra_stiffne
         raise InputError("must be positive", field="wave_amplitude", value=wave_amplitude)
     speeds, headings, have = _select(hdb, speeds, headings)
     A, B, F, WE = _arrays(hdb, speeds, headings, have)
+    M, C = _mass_stiffness(hdb)
+    Bx = np.zeros((6, 6)) if extra_damping is None else _mat6(extra_damping, "extra_damping")
+    Cx = np.zeros((6, 6)) if extra_stiffness is None else _mat6(extra_stiffness, "extra_stiffness")
+    shape = WE.shape
+    we = WE.reshape(-1)
+    f = F.reshape(-1, 6)
+    ok = we > 0   # omega_e <= 0 (overtaking following waves) is not modelled: NaN
+    H0 = _impedance(we, M, C, A.reshape(-1, 6, 6), B.reshape(-1, 6, 6), Bx, Cx)
+    X = np.full(f.shape, np.nan + 0j)
+    X[ok] = np.linalg.solve(H0[ok], f[ok][..., None])[..., 0]
+    iters = np.zeros(we.shape, dtype=int)
+    converged = ok.copy()
+    if linearizers:
+        iters, converged = _iterate_linearised(X, H0, f, we, ok, linearizers, wave_amplitude,
+                                               tol, max_iter, relaxation)
+    return _rao_dataset(hdb, speeds, headings, WE, X.reshape(shape + (6,)), iters.reshape(shape),
+                        converged.reshape(shape), Bx, Cx, wave_amplitude)
+
+
+def _mass_stiffness(hdb):
+    """Inertia and hydrostatic stiffness matrices [i, j] of the HydroDB, checked."""
     M = hdb["inertia_matrix"].transpose("influenced_dof", "radiating_dof").values
     C = hdb["hydrostatic_stiffness"].transpose("influenced_dof", "radiating_dof").values
     if np.any(np.diag(M) <= 0):
         raise InputError("inertia_matrix needs positive mass and inertia on its diagonal (surge "
                          "carries no added mass in strip theory)", field="inertia_matrix",
                          value=np.diag(M).tolist())
-    Bx = np.zeros((6, 6)) if extra_damping is None else _mat6(extra_damping, "extra_damping")
-    Cx = np.zeros((6, 6)) if extra_stiffness is None else _mat6(extra_stiffness, "extra_stiffness")
-    shape = WE.shape
-    we = WE.reshape(-1)
-    a, b, f = A.reshape(-1, 6, 6), B.reshape(-1, 6, 6), F.reshape(-1, 6)
-    ok = we > 0   # omega_e <= 0 (overtaking following waves) is not modelled: NaN
-    H0 = (-we[:, None, None] ** 2 * (M + a) - 1j * we[:, None, None] * (b + Bx) + C + Cx)
-    X = np.full(f.shape, np.nan + 0j)
-    X[ok] = np.linalg.solve(H0[ok], f[ok][..., None])[..., 0]
+    return M, C
+
+
+def _impedance(we, M, C, a, b, Bx, Cx):
+    """Linear impedance -omega_e^2 (M + A) - i omega_e (B + B_x) + C + C_x per cell (k, 6, 6)."""
+    return (-we[:, None, None] ** 2 * (M + a) - 1j * we[:, None, None] * (b + Bx) + C + Cx)
+
+
+def _linearised_terms(linearizers, we, amp):
+    """Summed equivalent-linear damping B_l and stiffness C_l (k, 6, 6) for motion amplitudes."""
+    k = we.size
+    Bl = np.zeros((k, 6, 6))
+    Cl = np.zeros((k, 6, 6))
+    for obj in linearizers:
+        Bl += np.asarray(obj.damping(we, amp), dtype=float).reshape(k, 6, 6)
+        if hasattr(obj, "stiffness"):
+            Cl += np.asarray(obj.stiffness(we, amp), dtype=float).reshape(k, 6, 6)
+    return Bl, Cl
+
+
+def _iterate_linearised(X, H0, f, we, ok, linearizers, wave_amplitude, tol, max_iter,
+                        relaxation):
+    """Under-relaxed equivalent-linearisation iterations (X in place) -> (iters, converged)."""
     iters = np.zeros(we.shape, dtype=int)
-    converged = ok.copy()
-    if linearizers:
-        converged[:] = False
-        active = ok.copy()
-        for it in range(1, max_iter + 1):
-            idx = np.nonzero(active)[0]
-            if idx.size == 0:
-                break
-            amp = X[idx] * wave_amplitude
-            Bl = np.zeros((idx.size, 6, 6))
-            Cl = np.zeros((idx.size, 6, 6))
-            for obj in linearizers:
-                Bl += np.asarray(obj.damping(we[idx], amp), dtype=float).reshape(idx.size, 6, 6)
-                if hasattr(obj, "stiffness"):
-                    Cl += np.asarray(obj.stiffness(we[idx], amp), dtype=float).reshape(idx.size, 6, 6)
-            w = we[idx][:, None, None]
-            H = H0[idx] - 1j * w * Bl + Cl
-            Xn = np.linalg.solve(H, f[idx][..., None])[..., 0]
-            Xn = relaxation * Xn + (1 - relaxation) * X[idx]
-            scale = np.maximum(np.abs(Xn).max(axis=1, keepdims=True), 1e-300)
-            change = (np.abs(np.abs(Xn) - np.abs(X[idx])) / scale).max(axis=1)
-            X[idx] = Xn
-            iters[idx] = it
-            done = change < tol
-            converged[idx[done]] = True
-            active[idx[done]] = False
+    converged = np.zeros(we.shape, dtype=bool)
+    active = ok.copy()
+    for it in range(1, max_iter + 1):
+        idx = np.nonzero(active)[0]
+        if idx.size == 0:
+            break
+        Bl, Cl = _linearised_terms(linearizers, we[idx], X[idx] * wave_amplitude)
+        w = we[idx][:, None, None]
+        H = H0[idx] - 1j * w * Bl + Cl
+        Xn = np.linalg.solve(H, f[idx][..., None])[..., 0]
+        Xn = relaxation * Xn + (1 - relaxation) * X[idx]
+        scale = np.maximum(np.abs(Xn).max(axis=1, keepdims=True), 1e-300)
+        change = (np.abs(np.abs(Xn) - np.abs(X[idx])) / scale).max(axis=1)
+        X[idx] = Xn
+        iters[idx] = it
+        done = change < tol
+        converged[idx[done]] = True
+        active[idx[done]] = False
+    return iters, converged
+
+
+def _rao_dataset(hdb, speeds, headings, WE, X, iters, converged, Bx, Cx, wave_amplitude):
+    """The result Dataset of :func:`solve_rao` (arrays already shaped (S, W, D[, 6]))."""
+    cell = ("forward_speed", "omega", "wave_direction")
     ds = xr.Dataset(
-        {"rao": (("forward_speed", "omega", "wave_direction", "dof"), X.reshape(shape + (6,))),
-         "iterations": (("forward_speed", "omega", "wave_direction"), iters.reshape(shape)),
-         "converged": (("forward_speed", "omega", "wave_direction"), converged.reshape(shape))},
+        {"rao": (cell + ("dof",), X), "iterations": (cell, iters),
+         "converged": (cell, converged)},
         coords={"forward_speed": speeds, "omega": hdb["omega"].values,
                 "wave_direction": np.asarray(headings, dtype=float), "dof": list(DOF_NAMES),
-                "encounter_omega": (("forward_speed", "omega", "wave_direction"), WE)})
+                "encounter_omega": (cell, WE)})
     ds["extra_damping"] = (("influenced_dof", "radiating_dof"), Bx)
     ds["extra_stiffness"] = (("influenced_dof", "radiating_dof"), Cx)
     ds = ds.assign_coords(influenced_dof=list(DOF_NAMES), radiating_dof=list(DOF_NAMES))
