@@ -221,8 +221,18 @@ def lewis_hull(length, beam, draft, depth, cb, cm=0.98, cwp=None, n_x=41, n_z=12
     trimesh.Trimesh
         Closed mesh in the hull frame (x forward from midships, y port, z up, keel at z = 0).
     """
-    from mjship.strip.lewis import lewis_coefficients, lewis_map
+    L, B, T, D, cb, cm, cwp = _lewis_parameters(length, beam, draft, depth, cb, cm, cwp)
+    n_x, n_z = _count("n_x", n_x, 3), _count("n_z", n_z, 2)
+    n_above, n_deck = _count("n_above", n_above, 1), _count("n_deck", n_deck, 1)
+    x = np.linspace(-L / 2, L / 2, n_x)
+    b, sigma = _lewis_distributions(x, L, B, T, cb, cm, cwp)
+    hy, hz = _lewis_sections(b, sigma, T, n_z)
+    hy, hz = _topside(hy, hz, T, D, n_above)
+    return _loft(x, _ring(hy, hz, D, n_deck))
 
+
+def _lewis_parameters(length, beam, draft, depth, cb, cm, cwp):
+    """Checked L, B, T, D, cb, cm and cwp (default (1 + 2 cb) / 3) of :func:`lewis_hull`."""
     L, B, T, D = (_positive(n, v) for n, v in
                   (("length", length), ("beam", beam), ("draft", draft), ("depth", depth)))
     cb, cm = _positive("cb", cb), _positive("cm", cm)
@@ -237,16 +247,27 @@ def lewis_hull(length, beam, draft, depth, cb, cm=0.98, cwp=None, n_x=41, n_z=12
     if not cb < cwp < 1:
         raise InputError(f"waterplane coefficient must lie in (cb, 1) = ({cb}, 1)", field="cwp",
                          value=cwp)
-    n_x, n_z = _count("n_x", n_x, 3), _count("n_z", n_z, 2)
-    n_above, n_deck = _count("n_above", n_above, 1), _count("n_deck", n_deck, 1)
+    return L, B, T, D, cb, cm, cwp
+
+
+def _lewis_distributions(x, L, B, T, cb, cm, cwp):
+    """Waterline half-beam b(x) and area coefficient sigma(x) (1 at zero-beam ends)."""
     p_a, p_w = cb / (cm - cb), cwp / (1 - cwp)
-    x = np.linspace(-L / 2, L / 2, n_x)
     xi = np.abs(2 * x / L)
     b = B / 2 * (1 - xi ** p_w)
     area = cm * B * T * (1 - xi ** p_a)
     inner = b > 0
     sigma = np.ones_like(b)
     sigma[inner] = area[inner] / (2 * b[inner] * T)
+    return b, sigma
+
+
+def _lewis_sections(b, sigma, T, n_z):
+    """Port half-contours (y, z) keel -> waterline, (n_x, n_z + 1) each, of the Lewis forms."""
+    from mjship.strip.lewis import lewis_coefficients, lewis_map
+
+    inner = b > 0
+    n_x = b.size
     theta = np.linspace(0.0, np.pi / 2, n_z + 1)                 # keel -> port waterline
     hy = np.zeros((n_x, n_z + 1))
     hz = np.tile(T * (1 - np.cos(theta)), (n_x, 1))               # zero-beam ends: a stem line
@@ -260,8 +281,13 @@ def lewis_hull(length, beam, draft, depth, cb, cm=0.98, cwp=None, n_x=41, n_z=12
     # full Lewis forms (high sigma) dip slightly below the keel point off the centreline (the
     # "twin-keel" bulge of the mapping); flatten them onto the baseline z = 0, as a real ship's
     # flat bottom, so the keel stays at z = 0 (changes the section area by << 1 % there)
-    hz = np.maximum(hz, 0.0)
+    return hy, np.maximum(hz, 0.0)
+
+
+def _topside(hy, hz, T, D, n_above):
+    """Half-contours continued by vertical sides from the waterline T up to the deck D."""
+    n_x = hy.shape[0]
     top = np.linspace(T, D, n_above + 1)[1:]
     hy = np.concatenate([hy, np.repeat(hy[:, -1:], n_above, axis=1)], axis=1)
     hz = np.concatenate([hz, np.tile(top, (n_x, 1))], axis=1)
-    return _loft(x, _ring(hy, hz, D, n_deck))
+    return hy, hz
