@@ -97,8 +97,20 @@ def make_hydrodb(omega, wave_direction, added_mass, radiation_damping, froude_kr
     B = np.asarray(radiation_damping, dtype=float)
     fk = np.asarray(froude_krylov, dtype=complex)
     fd = np.asarray(diffraction, dtype=complex)
-    nw, nb = omega.size, beta.size
     speed = float(forward_speed)
+    rad_dims = _check_shapes(A, B, fk, fd, omega.size, beta.size, encounter_omega)
+    data = _data_vars(rad_dims, A, B, fk, fd, hydrostatic_stiffness, inertia_matrix,
+                      added_mass_inf)
+    coords = _coords(omega, beta, speed, rho, g, encounter_omega)
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update(_base_attrs(rho, g, rotation_center, rotation_center_frame))
+    if attrs:
+        ds.attrs.update(attrs)
+    return ds
+
+
+def _check_shapes(A, B, fk, fd, nw, nb, encounter_omega):
+    """Check the radiation and excitation array shapes; the radiation variables' dims."""
     if A.ndim == 4:
         rad_dims = ("omega", "wave_direction", "radiating_dof", "influenced_dof")
         want = (nw, nb, 6, 6)
@@ -114,6 +126,11 @@ def make_hydrodb(omega, wave_direction, added_mass, radiation_damping, froude_kr
         if arr.shape != shape:
             raise InputError(f"must have shape {shape}, got {arr.shape}", field=name,
                              value=arr.shape)
+    return rad_dims
+
+
+def _data_vars(rad_dims, A, B, fk, fd, hydrostatic_stiffness, inertia_matrix, added_mass_inf):
+    """HydroDB data variables from [i, j] = (force i, motion j) matrices (Capytaine's order)."""
     exc_dims = ("omega", "wave_direction", "influenced_dof")
     mat_dims = ("influenced_dof", "radiating_dof")
     data = {
@@ -128,6 +145,11 @@ def make_hydrodb(omega, wave_direction, added_mass, radiation_damping, froude_kr
     if added_mass_inf is not None:
         data["added_mass_inf"] = (("radiating_dof", "influenced_dof"),
                                   np.asarray(added_mass_inf, dtype=float).T)
+    return data
+
+
+def _coords(omega, beta, speed, rho, g, encounter_omega):
+    """HydroDB coordinates: grids, DOF names, speed, wavenumber, rho, g, water depth."""
     coords = {"omega": omega, "wave_direction": beta, "radiating_dof": list(DOF_NAMES),
               "influenced_dof": list(DOF_NAMES), "forward_speed": speed,
               "wavenumber": ("omega", omega ** 2 / g), "rho": float(rho), "g": float(g),
@@ -135,11 +157,7 @@ def make_hydrodb(omega, wave_direction, added_mass, radiation_damping, froude_kr
     if encounter_omega is not None:
         coords["encounter_omega"] = (("omega", "wave_direction"),
                                      np.asarray(encounter_omega, dtype=float))
-    ds = xr.Dataset(data, coords=coords)
-    ds.attrs.update(_base_attrs(rho, g, rotation_center, rotation_center_frame))
-    if attrs:
-        ds.attrs.update(attrs)
-    return ds
+    return coords
 
 
 def _base_attrs(rho, g, rotation_center, frame):
