@@ -1,6 +1,7 @@
 """Frames and video files (MP4, GIF) of a run record."""
 from __future__ import annotations
 
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import mujoco
@@ -30,9 +31,126 @@ def _overlay_text(ds, times):
     return labels, values
 
 
+@dataclass(frozen=True)
+class VideoOptions:
+    """Video options shared by :func:`render_frames` and :func:`render_record`.
+
+    Parameters
+    ----------
+    width, height : int
+        Frame size [pixels], at least 16 (even for MP4).
+    fps : float
+        Video frames per second.
+    camera : str
+        One of :data:`CAMERAS`.
+    speedup : float
+        Simulated seconds per video second.
+    t_start, t_end : float, optional
+        Time window [s] of the frames, clipped to the record.
+    elevation : float, optional
+        Camera elevation [deg], negative looks down; overrides the named camera's.
+    distance : float, optional
+        Camera distance [ship lengths]; overrides the named camera's.
+    overlay : bool
+        Time, heave, roll and pitch in the top-left corner (frames at least 320 pixels wide).
+    """
+
+    width: int = 640
+    height: int = 480
+    fps: float = 25.0
+    camera: str = "chase"
+    speedup: float = 1.0
+    t_start: float | None = None
+    t_end: float | None = None
+    elevation: float | None = None
+    distance: float | None = None
+    overlay: bool = True
+
+
+def _video_options(options, **given):
+    """The VideoOptions: ``options``, or built from the keyword arguments (not both)."""
+    if options is None:
+        return VideoOptions(**given)
+    if not isinstance(options, VideoOptions):
+        raise InputError("must be a VideoOptions", field="options", value=type(options).__name__)
+    defaults = {f.name: f.default for f in fields(VideoOptions)}
+    clash = [k for k, v in given.items() if not (v is defaults[k] or v == defaults[k])]
+    if clash:
+        raise InputError("give the video options either as options= or as keyword arguments",
+                         field=clash[0], value=given[clash[0]])
+    return options
+
+
+def _check_frame_options(opts):
+    """Refuse an unknown camera or a frame size that is not an integer of at least 16."""
+    if opts.camera not in CAMERAS:
+        raise InputError(f"unknown camera (choose from {', '.join(CAMERAS)})", field="camera",
+                         value=opts.camera)
+    for key, v in (("width", opts.width), ("height", opts.height)):
+        if int(v) != v or v < 16:
+            raise InputError("must be an integer of at least 16 pixels", field=key, value=v)
+
+
+class _Scene:
+    """Visual model, sea surface, floodwater, poses and camera targets of a record's frames."""
+
+    def __init__(self, ds, times, ship, sea_resolution, opts):
+        self.ship = ship = ship_from_record(ds) if ship is None else ship
+        self.sea = sea = sea_from_record(ds)
+        if times is None:
+            times = frame_times(ds, opts.fps, opts.speedup, opts.t_start, opts.t_end)
+        self.times = times = np.asarray(times, float)
+        half, self.n = _sea_patch_geometry(ship, sea, sea_resolution or SEA_RESOLUTION)
+        srange = _sea_amplitude_bound(sea)
+        self.model = model = build_visual_model(ship, half, self.n, srange)
+        self.data = mujoco.MjData(model)
+        self.flood = _Floodwater.from_record(ds, ship, times)
+        if self.flood is not None:
+            self.flood.see_through(model, ship)
+        self.surface = SeaSurface(sea, half, self.n, srange)
+        self.hf_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, "sea")
+        self.adr = model.hfield_adr[self.hf_id]
+        pos, quat = interpolate_pose(ds, times)
+        self.pos, self.quat = pos, quat
+        self.labels = _overlay_text(ds, times) if opts.overlay and opts.width >= 320 else None
+        self.heading = np.degrees(_smooth_heading(ds, times))
+        self.L = max(float(ship.length), 1e-3)
+        self.z_look = float(np.mean(pos[:, 2]))
+        self.initial = np.array([pos[0, 0], pos[0, 1], self.z_look])
+
+    def pose(self, i, t, screen):
+        """Set frame i's ship pose and sea height field, then the kinematics and lights."""
+        model, data, n = self.model, self.data, self.n
+        data.qpos[0:3] = self.pos[i]
+        data.qpos[3:7] = self.quat[i]
+        cx, cy = self.surface.centre(self.pos[i, 0], self.pos[i, 1])
+        data.mocap_pos[0] = [cx, cy, 0.0]
+        if self.sea is not None or i == 0:   # calm water: flat once and for all
+            model.hfield_data[self.adr:self.adr + n * n] = self.surface.hfield_data(cx, cy, t)
+            screen.upload_hfield(model, self.hf_id)
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_camlight(model, data)   # light directions live in data too
+
+    def aim(self, i, cam, opts):
+        """Point the free camera for frame i (named camera, elevation and distance overrides)."""
+        pos, L = self.pos, self.L
+        look, dist, az, el = _camera(opts.camera, L, np.array([pos[i, 0], pos[i, 1], self.z_look]),
+                                     self.heading[i], self.initial)
+        dist = dist if opts.distance is None else opts.distance * L
+        el = el if opts.elevation is None else opts.elevation
+        cam.lookat[:] = look
+        cam.distance, cam.azimuth, cam.elevation = dist, az, el
+
+    def render(self, i, screen):
+        """Frame i's pixels, with its floodwater and overlay text."""
+        extra = self.flood.geoms(i, self.pos[i], self.quat[i]) if self.flood is not None else ()
+        return screen.render(self.model, self.data, extra,
+                             None if self.labels is None else (self.labels[0], self.labels[1][i]))
+
+
 def render_frames(ds, times=None, width=640, height=480, camera="chase", ship=None,
                   sea_resolution=None, fps=25.0, speedup=1.0, elevation=None, distance=None,
-                  overlay=True):
+                  overlay=True, *, options=None):
     """Yield the RGB frames of a record.
 
     Parameters
@@ -40,7 +158,8 @@ def render_frames(ds, times=None, width=640, height=480, camera="chase", ship=No
     ds : xarray.Dataset
         Run record (see :mod:`mjship.io.records`).
     times : array_like, optional
-        Record times of the frames [s]; default every ``speedup / fps`` seconds over the record.
+        Record times of the frames [s]; default every ``speedup / fps`` seconds over the record
+        (over ``options.t_start`` to ``options.t_end`` when given).
     width, height : int
         Frame size [pixels], at least 16.
     camera : str
@@ -57,67 +176,32 @@ def render_frames(ds, times=None, width=640, height=480, camera="chase", ship=No
         Camera distance [ship lengths]; overrides the named camera's.
     overlay : bool
         Time, heave, roll and pitch in the top-left corner (frames at least 320 pixels wide).
+    options : VideoOptions, optional
+        All the video options at once, instead of the keyword arguments above (not both).
 
     Yields
     ------
     numpy.ndarray
         (height, width, 3) uint8 frame.
     """
-    if camera not in CAMERAS:
-        raise InputError(f"unknown camera (choose from {', '.join(CAMERAS)})", field="camera",
-                         value=camera)
-    for key, v in (("width", width), ("height", height)):
-        if int(v) != v or v < 16:
-            raise InputError("must be an integer of at least 16 pixels", field=key, value=v)
-    ship = ship_from_record(ds) if ship is None else ship
-    sea = sea_from_record(ds)
-    if times is None:
-        times = frame_times(ds, fps, speedup)
-    times = np.asarray(times, float)
-    half, n = _sea_patch_geometry(ship, sea, sea_resolution or SEA_RESOLUTION)
-    srange = _sea_amplitude_bound(sea)
-    model = build_visual_model(ship, half, n, srange)
-    data = mujoco.MjData(model)
-    flood = _Floodwater.from_record(ds, ship, times)
-    if flood is not None:
-        flood.see_through(model, ship)
-    surface = SeaSurface(sea, half, n, srange)
-    hf_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, "sea")
-    adr = model.hfield_adr[hf_id]
-    pos, quat = interpolate_pose(ds, times)
-    labels = _overlay_text(ds, times) if overlay and width >= 320 else None
-    heading = np.degrees(_smooth_heading(ds, times))
-    L = max(float(ship.length), 1e-3)
-    z_look = float(np.mean(pos[:, 2]))
-    initial = np.array([pos[0, 0], pos[0, 1], z_look])
-    screen = _Offscreen(model, int(width), int(height), max_extra_geoms=4000)
+    opts = _video_options(options, width=width, height=height, fps=fps, camera=camera,
+                          speedup=speedup, elevation=elevation, distance=distance,
+                          overlay=overlay)
+    _check_frame_options(opts)
+    scene = _Scene(ds, times, ship, sea_resolution, opts)
+    screen = _Offscreen(scene.model, int(opts.width), int(opts.height), max_extra_geoms=4000)
     try:
-        for i, t in enumerate(times):
-            data.qpos[0:3] = pos[i]
-            data.qpos[3:7] = quat[i]
-            cx, cy = surface.centre(pos[i, 0], pos[i, 1])
-            data.mocap_pos[0] = [cx, cy, 0.0]
-            if sea is not None or i == 0:   # calm water: flat once and for all
-                model.hfield_data[adr:adr + n * n] = surface.hfield_data(cx, cy, t)
-                screen.upload_hfield(model, hf_id)
-            mujoco.mj_kinematics(model, data)
-            mujoco.mj_camlight(model, data)   # light directions live in data too
-            look, dist, az, el = _camera(camera, L, np.array([pos[i, 0], pos[i, 1], z_look]),
-                                         heading[i], initial)
-            dist = dist if distance is None else distance * L
-            el = el if elevation is None else elevation
-            screen.cam.lookat[:] = look
-            screen.cam.distance, screen.cam.azimuth, screen.cam.elevation = dist, az, el
-            extra = flood.geoms(i, pos[i], quat[i]) if flood is not None else ()
-            yield screen.render(model, data, extra,
-                                None if labels is None else (labels[0], labels[1][i]))
+        for i, t in enumerate(scene.times):
+            scene.pose(i, t, screen)
+            scene.aim(i, screen.cam, opts)
+            yield scene.render(i, screen)
     finally:
         screen.close()
 
 
 def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase", speedup=1.0,
                   progress=True, t_start=None, t_end=None, ship=None, elevation=None,
-                  distance=None, overlay=True):
+                  distance=None, overlay=True, *, options=None):
     """Render a record to an MP4 (H.264 through imageio-ffmpeg) or an animated GIF.
 
     Parameters
@@ -146,32 +230,28 @@ def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase",
         Camera distance [ship lengths], overriding the camera's.
     overlay : bool
         Write time and motions in a corner.
+    options : VideoOptions, optional
+        All the video options at once, instead of the keyword arguments above (not both).
 
     Returns
     -------
     pathlib.Path
         ``out_path``.
     """
-    import imageio.v2 as imageio
     from tqdm import tqdm
 
+    opts = _video_options(options, width=width, height=height, fps=fps, camera=camera,
+                          speedup=speedup, t_start=t_start, t_end=t_end, elevation=elevation,
+                          distance=distance, overlay=overlay)
     if isinstance(ds, (str, Path)):
         ds = load_record(ds)
     out_path = Path(out_path)
     ext = out_path.suffix.lower()
     if ext not in (".mp4", ".gif"):
         raise InputError("video file must end in .mp4 or .gif", field="out", value=str(out_path))
-    times = frame_times(ds, fps, speedup, t_start, t_end)
-    if ext == ".mp4":
-        if width % 2 or height % 2:
-            raise InputError("H.264 needs an even frame size", field="width/height",
-                             value=(width, height))
-        writer = imageio.get_writer(out_path, fps=fps, codec="libx264", quality=7,
-                                    macro_block_size=2, pixelformat="yuv420p")
-    else:
-        writer = imageio.get_writer(out_path, mode="I", duration=1000.0 / fps, loop=0)
-    frames = render_frames(ds, times, width, height, camera, ship=ship, elevation=elevation,
-                           distance=distance, overlay=overlay)
+    times = frame_times(ds, opts.fps, opts.speedup, opts.t_start, opts.t_end)
+    writer = _video_writer(out_path, ext, opts)
+    frames = render_frames(ds, times, ship=ship, options=opts)
     try:
         for frame in tqdm(frames, total=len(times), disable=not progress, unit="frame",
                           desc=f"render {out_path.name}"):
@@ -180,3 +260,16 @@ def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase",
         frames.close()
         writer.close()
     return out_path
+
+
+def _video_writer(out_path, ext, opts):
+    """imageio writer for an H.264 MP4 (even frame size) or a looping GIF."""
+    import imageio.v2 as imageio
+
+    if ext == ".mp4":
+        if opts.width % 2 or opts.height % 2:
+            raise InputError("H.264 needs an even frame size", field="width/height",
+                             value=(opts.width, opts.height))
+        return imageio.get_writer(out_path, fps=opts.fps, codec="libx264", quality=7,
+                                  macro_block_size=2, pixelformat="yuv420p")
+    return imageio.get_writer(out_path, mode="I", duration=1000.0 / opts.fps, loop=0)
