@@ -8,6 +8,9 @@ stretching above z = 0. See docs/theory/waves.md.
 """
 from __future__ import annotations
 
+import os
+import warnings
+
 import numpy as np
 
 from mjship.conventions import G, RHO_SEA
@@ -17,6 +20,29 @@ from mjship.waves.dispersion import check_depth, wavenumber
 STRETCHING = ("none", "wheeler", "vertical")
 _TWO_PI = 2.0 * np.pi
 _ROUND = 1.5 * 2.0 ** 52  # adding and subtracting it rounds a float64 to an integer
+_KERNELS = []     # [module or None] once looked up
+
+
+def _kernels():
+    """The compiled kernels (mjship.waves._kernels), or None without numba or with the
+    environment variable MJSHIP_NO_NUMBA=1 (then the numpy path runs; same results to ~1e-15
+    of the amplitude sum). Looked up once per process. Used in double precision only."""
+    if not _KERNELS:
+        mod = None
+        if os.environ.get("MJSHIP_NO_NUMBA", "") != "1":
+            try:
+                from mjship.waves import _kernels as mod
+            except ImportError:
+                mod = None
+            except Exception as exc:    # numba present but unusable here: numpy still works
+                warnings.warn(f"compiled sea kernels unavailable ({exc!r}); using numpy")
+                mod = None
+        _KERNELS.append(mod)
+    return _KERNELS[0]
+
+
+def _c64(a):
+    return np.ascontiguousarray(a, dtype=np.float64)
 
 
 class Sea:
@@ -85,6 +111,7 @@ class Sea:
         """
         cb, sb = np.cos(self.direction), np.sin(self.direction)
         self._kxy = np.stack([self.k * cb, self.k * sb])  # (2, n)
+        self._kx, self._ky = _c64(self._kxy[0]), _c64(self._kxy[1])
         self._cb, self._sb = cb, sb
         self._aw = self.amplitude * self.omega
         self._aw2 = self.amplitude * self.omega ** 2
@@ -180,6 +207,29 @@ class Sea:
                              field="t", value=np.shape(t))
         return float(t)
 
+    # -- compiled paths (double precision) --------------------------------------------------
+    def _compiled(self):
+        """The kernels module when this sea's evaluation runs compiled, else None."""
+        if self.precision != "double":
+            return None
+        return _kernels()
+
+    def _eta_compiled(self, kern, x, y, t):
+        """Unramped sum a_j cos(theta_j) at flattened points."""
+        out = np.empty(x.size)
+        c = _c64(self.phase - self.encounter_omega * t)
+        kern.cos_sum(_c64(x), _c64(y), self._kx, self._ky, c, _c64(self.amplitude), out)
+        return out
+
+    def _p_compiled(self, kern, x, y, zs, t):
+        """Unramped dynamic pressure sum at flattened points, z already mapped."""
+        out = np.empty(x.size)
+        c = _c64(self.phase - self.encounter_omega * t)
+        coef = _c64(self.rho * self.g * self.amplitude * self._denominators()[0])
+        kern.depth_cos_sum(_c64(x), _c64(y), _c64(zs), self._kx, self._ky, c, _c64(self.k),
+                           _c64(self._q), coef, bool(np.isfinite(self.depth)), out)
+        return out
+
     # -- depth factors --------------------------------------------------------------------
     def _depth_factors(self, z, kinds, dtype=float):
         """Depth factors (P, n) without their per-component denominators:
@@ -231,12 +281,20 @@ class Sea:
         """
         t = self._check_t(t)
         shape, (x, y) = self._flat(x, y)
+        kern = self._compiled()
+        if kern is not None:
+            return self._eta_compiled(kern, x, y, t).reshape(shape) * self.ramp_factor(t)
         c, _ = self._trig(self._phase(x, y, t))
         return (c @ self.amplitude.astype(c.dtype)).astype(float).reshape(shape) * self.ramp_factor(t)
 
     def _kin(self, x, y, z, t, what):
         t = self._check_t(t)
         shape, (x, y, z) = self._flat(x, y, z)
+        kern = self._compiled() if what == "p" else None
+        if kern is not None:
+            r = float(self.ramp_factor(t))
+            eta = self._eta_compiled(kern, x, y, t) * r if self.stretching == "wheeler" else None
+            return shape, r * self._p_compiled(kern, x, y, self._mapped_z(z, eta), t)
         c, s = self._trig(self._phase(x, y, t), need_sin=(what != "p"))
         dt = c.dtype
         r = float(self.ramp_factor(t))
@@ -329,6 +387,15 @@ class Sea:
         t = self._check_t(t)
         shape, (x, y, z) = self._flat(x, y, z)
         r = float(self.ramp_factor(t))
+        kern = self._compiled()
+        if kern is not None:
+            eta = r * self._eta_compiled(kern, x, y, t)
+            p = np.zeros_like(eta)
+            sel = (z <= eta) if wet_only else np.ones(eta.size, bool)
+            if sel.any():
+                zs = self._mapped_z(z[sel], eta[sel] if self.stretching == "wheeler" else None)
+                p[sel] = r * self._p_compiled(kern, x[sel], y[sel], zs, t)
+            return eta.reshape(shape), p.reshape(shape)
         if self.precision == "single":
             x0, y0 = (float(x.mean()), float(y.mean())) if x.size else (0.0, 0.0)
             c0 = self.phase - self.encounter_omega * t + self._kxy[0] * x0 + self._kxy[1] * y0
