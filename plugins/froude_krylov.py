@@ -45,11 +45,19 @@ class FroudeKrylov(WaveExcitation):
         WaveExcitation.parameters, variable=f'"{variable}"',
         position=f'"{default_position}"') + (
         Parameter("diffraction", "", "true", "add the linear diffraction force"),
+        Parameter("evaluation", "", '"fast"',
+                  '"fast": one compiled pass (sea sums, clipping, integral; same arithmetic, '
+                  'double precision); "exact": the numpy reference path (Sea and '
+                  'WettedSurface calls)'),
     )
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
         self.diffraction = bool(self.p.params.get("diffraction", True))
+        self.evaluation = self.p.params.get("evaluation", "fast")
+        if self.evaluation not in ("fast", "exact"):
+            raise InputError("must be 'fast' or 'exact'", file=self.p.file,
+                             field=self.p.field("evaluation"), value=self.evaluation)
         if scenario is not None:
             for i, (name, *_) in enumerate(getattr(scenario, "plugins", [])):
                 if name.rsplit(":", 1)[-1] in _EXCLUSIVE:
@@ -83,6 +91,25 @@ class FroudeKrylov(WaveExcitation):
         self._r0 = np.zeros(n)
         self._xy0 = np.zeros((n, 2))
         self._eta0 = np.zeros(n)
+        self._fast = None
+        if sea is not None and self.evaluation == "fast":
+            from mjship.geometry.clip import _kernels
+            kern = _kernels()
+            if kern is not None and hasattr(kern, "fk_wrench"):
+                self._fast = kern.fk_wrench
+                c64 = lambda a: np.ascontiguousarray(a, np.float64)       # noqa: E731
+                finite = bool(np.isfinite(sea.depth))
+                with np.errstate(divide="ignore"):
+                    dp = 1.0 / (1.0 + sea._q) if finite else np.ones_like(sea.k)
+                self._we = c64(sea.encounter_omega)
+                self._phi = c64(sea.phase)
+                self._comp = (c64(sea.k * np.cos(sea.direction)), c64(sea.k * np.sin(sea.direction)),
+                              c64(sea.amplitude), c64(sea.k), c64(sea._q),
+                              c64(self.rho * self.g * sea.amplitude * dp), finite,
+                              {"none": 0, "wheeler": 1, "vertical": 2}[sea.stretching],
+                              float(sea.depth) if finite else 0.0)
+                self._work = (np.zeros(n, bool), np.zeros(n, np.intp)) + tuple(
+                    np.zeros(n) for _ in range(5)) + (np.zeros(n),)
 
     def _surely_dry(self, v, t, r):
         """Vertices whose every face is certainly above the surface, from the elevation last
@@ -133,13 +160,36 @@ class FroudeKrylov(WaveExcitation):
         if sea is None:
             F, M = self.surface.hydrostatic_wrench(state.R, state.pos, self.rho, self.g)
             return np.concatenate((F, M))
-        v = self.surface.vertices @ state.R.T + state.pos   # as WettedSurface.wrench does
-        eta, p = self._fields(v, t)
-        F, M = self.surface.wrench(state.R, state.pos, lambda _v: p, lambda _x, _y: eta)
-        out = np.concatenate((F, M))
+        if self._fast is not None:
+            out = self._fast_wrench(t, state)
+        else:
+            out = self._exact_wrench(t, state)
         if self.diffraction:
             out += super().force(t, state, x)
         return out
+
+    def _fast_wrench(self, t, state):
+        """The compiled step (mjship.geometry._kernels.fk_wrench): the arithmetic of
+        ``_exact_wrench`` in one pass."""
+        sea = self.sea_obj
+        kx, ky, amp, k, q, coef, finite, stretch, depth = self._comp
+        c = self._phi - self._we * t
+        s = self.surface
+        R = np.ascontiguousarray(state.R, float)
+        pos = np.ascontiguousarray(state.pos, float)
+        return self._fast(s.vertices, s.faces, s._s, R, pos, float(t),
+                          float(sea.ramp_factor(t)), kx, ky, c, amp, k, q, coef, finite,
+                          stretch, depth, self.rho * self.g, self._a_sum, self._edge,
+                          self._s_t, self._s_x, self._t0, self._r0, self._xy0, self._eta0,
+                          *self._work)
+
+    def _exact_wrench(self, t, state):
+        """The numpy reference: Sea.elevation_and_pressure at the vertices that matter, then
+        WettedSurface.wrench."""
+        v = self.surface.vertices @ state.R.T + state.pos   # as WettedSurface.wrench does
+        eta, p = self._fields(v, t)
+        F, M = self.surface.wrench(state.R, state.pos, lambda _v: p, lambda _x, _y: eta)
+        return np.concatenate((F, M))
 
 
 PLUGIN = FroudeKrylov

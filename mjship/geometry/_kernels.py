@@ -244,3 +244,114 @@ def pressure_wrench(r, faces, S, d, p, R, pos, ref):
     acc = np.zeros(6)
     accumulate(r, faces, S, d, p, acc)
     return _to_earth(acc, R, pos, ref, -1.0)
+
+
+# -- fused body-nonlinear Froude-Krylov step (mjship.plugins.froude_krylov, evaluation "fast") --
+
+from mjship.waves._kernels import fcos, fexp  # noqa: E402  (same branch-free cos / exp)
+
+
+@njit(**_OPTS)
+def fk_wrench(r, faces, S, R, pos, t, ramp, kx, ky, c, amp, k, q, coef, finite, stretch,
+              depth, rho_g, a_sum, edge, s_t, s_x, t0, r0, xy0, eta0, need, idx, xs, ys, zs,
+              es, ps, out_p):
+    """One step of the Froude-Krylov plugin in one pass: earth vertices, the vertices whose
+    faces may be wet (crest bound and the dry-vertex bound of the plugin's ``_surely_dry``),
+    the incident elevation and dynamic pressure there (component sums with the sea kernels'
+    cos / exp), the total pressure, the clipping and the pressure integral. The same
+    arithmetic as the plugin's numpy path (Sea.elevation_and_pressure with wet_only, then
+    WettedSurface.wrench), so the wrench agrees to round-off.
+
+    r (n, 3) body vertices about G; faces (m, 3); S (m, 3) area vectors; R, pos: pose;
+    t, ramp: time and ramp factor; kx, ky, c, amp, k, q, coef (n_c,): component wavenumber
+    components, phase at t (phase - omega_e t), amplitude, wavenumber, exp(-2 k h), pressure
+    coefficient rho g a / (1 + q); finite: finite depth; stretch: 0 none, 1 wheeler,
+    2 vertical; depth [m]; rho_g; a_sum, edge, s_t, s_x: the bounds; t0, r0, xy0, eta0: last
+    evaluation per vertex (updated); need (n,) bool, idx (n,) intp, xs, ys, zs, es, ps (n,)
+    work arrays; out_p (n,) total pressure at the vertices (written).
+
+    Returns (6,) force [N] and moment about G [N m], earth frame.
+    """
+    n = r.shape[0]
+    v = np.empty((n, 3))
+    for i in range(n):
+        x, y, z = r[i, 0], r[i, 1], r[i, 2]
+        for kk in range(3):
+            v[i, kk] = R[kk, 0] * x + R[kk, 1] * y + R[kk, 2] * z + pos[kk]
+    crest = ramp * a_sum + edge
+    # surely dry vertices (the plugin's _surely_dry): z above the last eta plus the bound
+    for i in range(n):
+        dx = v[i, 0] - xy0[i, 0]
+        dy = v[i, 1] - xy0[i, 1]
+        if t0[i] == -np.inf:
+            need[i] = False        # never evaluated: not provably dry
+        else:
+            b = s_t * abs(t - t0[i]) + a_sum * abs(ramp - r0[i]) + s_x * np.sqrt(dx * dx + dy * dy)
+            need[i] = v[i, 2] > eta0[i] + b       # provably dry (for now)
+    # a vertex is kept when one of its faces is not wholly provably dry
+    keep = np.zeros(n, np.bool_)
+    for f in range(faces.shape[0]):
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        if not (need[i0] and need[i1] and need[i2]):
+            keep[i0] = True
+            keep[i1] = True
+            keep[i2] = True
+    m = 0
+    for i in range(n):
+        need[i] = keep[i] and v[i, 2] < crest
+        if need[i]:
+            idx[m] = i
+            xs[m] = v[i, 0]
+            ys[m] = v[i, 1]
+            m += 1
+    nc = kx.shape[0]
+    for i in range(m):
+        es[i] = 0.0
+    for j in range(nc):
+        kxj, kyj, cj, aj = kx[j], ky[j], c[j], amp[j]
+        for i in range(m):
+            es[i] += aj * fcos(xs[i] * kxj + ys[i] * kyj + cj)
+    # wet ones among them, with the mapped z
+    w = 0
+    for i in range(m):
+        vi = idx[i]
+        e = ramp * es[i]
+        eta0[vi] = e
+        t0[vi] = t
+        r0[vi] = ramp
+        xy0[vi, 0] = xs[i]
+        xy0[vi, 1] = ys[i]
+        z = v[vi, 2]
+        if z <= e:
+            if stretch == 1:
+                zm = depth * (z - e) / (depth + e) if finite else z - e
+            elif stretch == 2:
+                zm = min(z, 0.0)
+            else:
+                zm = z
+            idx[w] = vi          # reuse the front of idx / xs / ys for the wet subset
+            xs[w] = xs[i]
+            ys[w] = ys[i]
+            zs[w] = zm
+            w += 1
+    for i in range(w):
+        ps[i] = 0.0
+    for j in range(nc):
+        kxj, kyj, cj, kj, qj, aj = kx[j], ky[j], c[j], k[j], q[j], coef[j]
+        if finite:
+            for i in range(w):
+                e = fexp(kj * zs[i])
+                ps[i] += aj * ((e + qj / e) * fcos(xs[i] * kxj + ys[i] * kyj + cj))
+        else:
+            for i in range(w):
+                ps[i] += aj * (fexp(kj * zs[i]) * fcos(xs[i] * kxj + ys[i] * kyj + cj))
+    d = np.empty(n)
+    for i in range(n):
+        d[i] = v[i, 2] - eta0[i]
+        out_p[i] = -rho_g * d[i]            # dry: the hydrostatic extension
+    for i in range(w):
+        vi = idx[i]
+        out_p[vi] = ramp * ps[i] - rho_g * v[vi, 2]
+    acc = np.zeros(6)
+    accumulate(r, faces, S, d, out_p, acc)
+    return _to_earth(acc, R, pos, pos, -1.0)

@@ -1,0 +1,70 @@
+"""The froude_krylov plugin's compiled step (evaluation = "fast", mjship.geometry._kernels.fk_wrench)
+against its numpy reference path (evaluation = "exact"): the wrench along a moving, rolling pose
+in a steep irregular sea, and a short simulation of both."""
+
+import numpy as np
+import pytest
+
+from mjship.cases import timedomain as td
+from mjship.conventions import rotation_matrix
+from mjship.errors import InputError
+from mjship.assets_path import asset_root
+from mjship.sim.scenario import Scenario
+from mjship.sim.simulation import simulate
+
+DATA = asset_root() / "hydrodb" / "capytaine"
+DB = str(DATA / "pontoon_capytaine.nc")
+SHIP = str(DATA / "pontoon.toml")
+DOFS = ["Sway", "Heave", "Roll"]
+WAVES = {"type": "irregular", "spectrum": "jonswap", "hs": 0.3, "tp": 3.5, "n_components": 100,
+         "seed": 3, "direction_deg": 135.0, "omega_min": 0.45, "omega_max": 6.0, "ramp": 2.0,
+         "stretching": "wheeler"}
+
+
+@pytest.fixture(scope="module")
+def case():
+    return td.pontoon_fk_case()
+
+
+def _sim(case, evaluation, duration=0.2, waves=WAVES):
+    ship, C, Bx = case
+    txt = td.scenario_text(SHIP, DB, duration, 0.02, waves, stiffness=C, damping=Bx, dofs=DOFS,
+                           excitation="froude_krylov")
+    txt = txt.replace('name = "froude_krylov"',
+                      f'name = "froude_krylov"\nevaluation = "{evaluation}"')
+    rec, sim = simulate(Scenario.from_toml_text(txt, file=str(DATA / "x.toml")), ship=ship)
+    return rec, sim, next(p for p in sim.plugins if type(p).__name__ == "FroudeKrylov")
+
+
+@pytest.mark.parametrize("stretching", ["wheeler", "none"])
+def test_fast_wrench_matches_exact_in_steep_waves(case, stretching):
+    waves = dict(WAVES, stretching=stretching)
+    _, sim, fast = _sim(case, "fast", waves=waves)
+    _, _, exact = _sim(case, "exact", waves=waves)
+    if fast._fast is None:
+        pytest.skip("compiled kernels unavailable")
+    assert exact._fast is None
+    st = sim.state()
+    F, E = [], []
+    for k in range(150):
+        t = 0.05 * k
+        st.R = rotation_matrix(0.3 * np.sin(1.3 * t), 0.05 * np.sin(0.7 * t), 0.1 * t)
+        st.pos = np.array([0.02 * t, 0.1 * np.sin(t), -0.45 + 0.15 * np.cos(2 * t)])
+        F.append(fast.force(t, st, np.zeros(0)))
+        E.append(exact.force(t, st, np.zeros(0)))
+    F, E = np.array(F), np.array(E)
+    err = np.abs(F - E).max(axis=0) / np.abs(E).max(axis=0)
+    assert np.all(err <= 0.005), err        # the issue's bound; measured ~1e-14
+    assert np.all(err <= 1e-10), err        # same arithmetic: round-off only
+
+
+def test_fast_run_matches_exact_run(case):
+    rf, *_ = _sim(case, "fast", duration=3.0)
+    re_, *_ = _sim(case, "exact", duration=3.0)
+    a, b = rf["displacement"].values, re_["displacement"].values
+    assert np.abs(a - b).max() <= 1e-9 * max(1.0, np.abs(b).max())
+
+
+def test_evaluation_parameter_checked(case):
+    with pytest.raises(InputError, match="fast"):
+        _sim(case, "approximate")
