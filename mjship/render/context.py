@@ -34,17 +34,28 @@ def _gl_context_class():
 
 
 class _Offscreen:
-    """An offscreen framebuffer with its scene, camera and the model's GPU resources."""
+    """An offscreen framebuffer with its scene, camera and the model's GPU resources.
 
-    def __init__(self, model, width, height, max_extra_geoms=0):
-        model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
-        model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+    The model's offscreen buffer settings (``vis.global_.offwidth/offheight``,
+    ``vis.quality.offsamples``) are set to ``width`` x ``height`` and ``samples``: the model is
+    the visual one of :func:`mjship.render.visual.build_visual_model`, drawn only here.
+    """
+
+    def __init__(self, model, width, height, max_extra_geoms=0, samples=0):
+        # The framebuffer is the frame's size (the builder's 1920x1080 costs clearing and
+        # resolving pixels that are never read) and by default not multisampled: on llvmpipe 4x
+        # MSAA triples the rasterising + readback time (~12 -> ~43 ms CPU a 640x480 frame).
+        model.vis.global_.offwidth = int(width)
+        model.vis.global_.offheight = int(height)
+        model.vis.quality.offsamples = int(samples)
         self.gl = _gl_context_class()(width, height)
         self.gl.make_current()
         self.con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self.con)
         self.scn = mujoco.MjvScene(model, maxgeom=model.ngeom + 50 + max_extra_geoms)
         self.scn.flags[mujoco.mjtRndFlag.mjRND_FOG] = 1
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION):
+            self.scn.flags[flag] = 0     # extra passes that barely show on a sea; none cast or mirror
         self.opt = mujoco.MjvOption()
         self.cam = mujoco.MjvCamera()
         self.cam.type = mujoco.mjtCamera.mjCAMERA_FREE

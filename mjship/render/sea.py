@@ -10,19 +10,21 @@ import warnings
 
 import numpy as np
 
-SEA_RESOLUTION = 121   # height-field nodes a side at most (121^2 keeps a frame near 50 ms)
+SEA_RESOLUTION = 61    # height-field nodes a side at most: 61^2 uploads in ~6 ms CPU (121^2: ~27)
 
 
 def _sea_patch_geometry(ship, sea, resolution):
     """Half-size [m] and node count of the sea height field around the ship.
 
-    The patch spans four ship lengths so the camera sees sea around the hull; the node spacing
-    resolves the hull length in ~30 cells and the shortest significant wave in ~6 cells, capped
-    at ``resolution`` nodes a side to keep a frame near 50 ms.
+    The patch spans three ship lengths so the camera sees sea around the hull (beyond it, the
+    flat far-ocean box fades into the fog); the node spacing resolves the hull length in ~20
+    cells and the shortest significant wave in ~6 cells, capped at ``resolution`` nodes a side:
+    the height field is re-uploaded every frame at a cost proportional to its node count
+    (llvmpipe, 640x480: ~6 ms CPU a frame for 61 a side, ~27 ms for 121).
     """
     L = max(float(ship.length), float(ship.beam), 1e-3)
-    half = 2.0 * L
-    spacing = L / 30.0
+    half = 1.5 * L
+    spacing = L / 20.0
     if sea is not None and np.size(sea.k):
         a = np.asarray(sea.amplitude, float)
         k = np.asarray(sea.k, float)
