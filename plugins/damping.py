@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from mjship.sim.plugin import LinearTerms, Parameter, Plugin
+from mjship.sim.plugin import LinearTerms, Parameter, Plugin, VelocityDamping
 from mjship.sim.params import Params
 
 
@@ -57,6 +57,12 @@ class Damping(Plugin):
         if self._quadratic:
             return None
         return LinearTerms(np.zeros(6), np.zeros((6, 6)), self.B1)
+
+    def compiled_terms(self):
+        """Linear terms, or with a quadratic part VelocityDamping."""
+        if not self._quadratic:
+            return super().compiled_terms()
+        return (VelocityDamping(self.B1, self.B2, np.zeros(6)),)
 
     def force(self, t, state, x):
         """-(B1 nu + B2 |nu| nu), the moment rotated from the body to the earth axes."""

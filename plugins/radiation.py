@@ -33,7 +33,7 @@ import numpy as np
 from mjship import radiation as rad
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
-from mjship.sim.plugin import Parameter, Plugin
+from mjship.sim.plugin import LinearStates, Parameter, Plugin
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
 from mjship.sim.params import Params
 
@@ -198,6 +198,12 @@ class Radiation(Plugin):
             self.Kw = (dt * w[:, None, None] * Kg)
             self.n_hist = n + 1
             self.n_states = 6 * (n + 1)
+
+    def compiled_terms(self):
+        """The state-space memory as LinearStates (zero speed, no B_inf/C_U terms), else None."""
+        if self.form != "statespace" or self.stf or self._has_binf or self._has_cu:
+            return None
+        return (LinearStates(self.Phi, self.Ga, self.Gb, self.Cg),)
 
     def initial_state(self):
         """Zeros: the hull was at rest before t = 0."""

@@ -24,7 +24,7 @@ import numpy as np
 
 from mjship.errors import InputError
 from mjship.rolldamping.equivalent import fit_velocity_form
-from mjship.sim.plugin import Parameter, Plugin
+from mjship.sim.plugin import Parameter, Plugin, VelocityDamping
 from mjship.sim.params import Params
 
 _ALL = ("friction", "eddy", "lift", "wave", "bk_normal", "bk_hull")
@@ -102,6 +102,14 @@ class RollDamping(Plugin):
             self.b2 = sum(f[1] for f in self.forms.values())
             self.b3 = 0.0
         self._m = 0.0
+
+    def compiled_terms(self):
+        """The velocity forms as VelocityDamping on the roll DOF (body x axis)."""
+        B1 = np.zeros((6, 6))
+        B1[3, 3] = self.b1
+        B2, B3 = np.zeros(6), np.zeros(6)
+        B2[3], B3[3] = self.b2, self.b3
+        return (VelocityDamping(B1, B2, B3),)
 
     def force(self, t, state, x):
         """The roll moment from the body-frame roll rate, along the hull's x axis in earth axes."""

@@ -34,7 +34,7 @@ import numpy as np
 
 from mjship.conventions import DOF_NAMES
 from mjship.errors import InputError
-from mjship.sim.plugin import Parameter, Plugin
+from mjship.sim.plugin import HarmonicLoad, Parameter, Plugin
 from mjship.sim.params import Params
 from mjship.hydrodb import offset_to_g as db_offset, transfer_matrix
 
@@ -211,6 +211,15 @@ class WaveExcitation(Plugin):
         if T <= 0 or t >= T:
             return 1.0
         return 0.0 if t <= 0 else 0.5 * (1 - math.cos(math.pi * t / T))
+
+    def compiled_terms(self):
+        """The component sum as a HarmonicLoad (none in calm water); None for subclasses that
+        evaluate the load otherwise."""
+        if type(self).force is not WaveExcitation.force:
+            return None
+        if self.Xr is None:
+            return ()
+        return (HarmonicLoad(self._M, self.XX, float(self.sea.ramp)),)
 
     def force(self, t, state, x):
         """The component sum at time t (zero in calm water)."""

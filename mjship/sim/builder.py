@@ -27,6 +27,55 @@ def principal_frame(inertia):
     return w, q
 
 
+def empty_spec(ship, dt=0.01):
+    """An MjSpec with mjship's options and no body: semi-implicit Euler at ``dt`` [s], gravity
+    -g along z, no contacts, offscreen buffers for the renders."""
+    spec = mujoco.MjSpec()
+    spec.modelname = ship.name or "ship"
+    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    spec.option.timestep = float(dt)
+    spec.option.gravity = [0.0, 0.0, -ship.g]
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+    spec.visual.global_.offwidth = 1920
+    spec.visual.global_.offheight = 1080
+    return spec
+
+
+def add_hull(spec, ship, initial=None, name=HULL, mesh=True):
+    """Add a hull body to ``spec``: a free joint, its frame at G with hull axes, mass and full
+    inertia about G, the hull mesh as a visual geom (no contacts, no mass).
+
+    Parameters
+    ----------
+    spec : mujoco.MjSpec
+    ship : mjship.ship.Ship
+    initial : dict, optional
+        Pose offsets from the equilibrium (see :func:`initial_pose`).
+    name : str
+        Name of the body, its joint, geom and mesh.
+    mesh : bool
+        Add the hull mesh (False: a bare body, e.g. for the members of a batch).
+
+    Returns
+    -------
+    mujoco.MjsBody
+    """
+    moments, iquat = principal_frame(ship.inertia)
+    pos, quat = initial_pose(ship, initial)
+    body = spec.worldbody.add_body(name=name, pos=pos.tolist(), quat=quat.tolist(),
+                                   mass=float(ship.mass), ipos=[0.0, 0.0, 0.0],
+                                   inertia=moments.tolist(), iquat=iquat.tolist())
+    body.add_freejoint(name=name)
+    if mesh:
+        verts = np.asarray(ship.mesh.vertices, dtype=float) - ship.cog
+        spec.add_mesh(name=name, uservert=verts.ravel().tolist(),
+                      userface=np.asarray(ship.mesh.faces, dtype=int).ravel().tolist())
+        body.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=name, contype=0,
+                      conaffinity=0, mass=0, group=0, rgba=[0.85, 0.25, 0.15, 1.0])
+    return body
+
+
 def build_spec(ship, dt=0.01, initial=None):
     """An MjSpec of the ship floating at its equilibrium (or at ``initial`` pose offsets).
 
@@ -38,27 +87,8 @@ def build_spec(ship, dt=0.01, initial=None):
     initial : dict, optional
         Offsets surge, sway, heave [m], roll, pitch, yaw [rad] from the equilibrium.
     """
-    spec = mujoco.MjSpec()
-    spec.modelname = ship.name or "ship"
-    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
-    spec.option.timestep = float(dt)
-    spec.option.gravity = [0.0, 0.0, -ship.g]
-    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
-    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
-    spec.visual.global_.offwidth = 1920
-    spec.visual.global_.offheight = 1080
-
-    verts = np.asarray(ship.mesh.vertices, dtype=float) - ship.cog
-    spec.add_mesh(name=HULL, uservert=verts.ravel().tolist(),
-                  userface=np.asarray(ship.mesh.faces, dtype=int).ravel().tolist())
-    moments, iquat = principal_frame(ship.inertia)
-    pos, quat = initial_pose(ship, initial)
-    body = spec.worldbody.add_body(name=HULL, pos=pos.tolist(), quat=quat.tolist(),
-                                   mass=float(ship.mass), ipos=[0.0, 0.0, 0.0],
-                                   inertia=moments.tolist(), iquat=iquat.tolist())
-    body.add_freejoint(name=HULL)
-    body.add_geom(name=HULL, type=mujoco.mjtGeom.mjGEOM_MESH, meshname=HULL, contype=0,
-                  conaffinity=0, mass=0, group=0, rgba=[0.85, 0.25, 0.15, 1.0])
+    spec = empty_spec(ship, dt)
+    add_hull(spec, ship, initial)
     spec.worldbody.add_light(name="sun", pos=[0, 0, 10 * max(ship.length, 1.0)],
                              dir=[0.3, 0.2, -1.0], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
     return spec

@@ -186,6 +186,62 @@ class LinearTerms:
 
 
 @dataclass(frozen=True)
+class VelocityDamping:
+    """A damping load polynomial in the velocity, declared as data (compiled form).
+
+    Generalised force Q = -(B1 nu + B2 |nu| nu + B3 nu^3) (elementwise powers; coordinates of
+    :class:`LinearTerms`), e.g. Ikeda's roll damping in its velocity forms (Himeno 1981).
+
+    Attributes
+    ----------
+    B1 : (6, 6) linear damping; B2 : (6,) quadratic; B3 : (6,) cubic coefficients.
+    """
+
+    B1: np.ndarray
+    B2: np.ndarray
+    B3: np.ndarray
+
+
+@dataclass(frozen=True)
+class LinearStates:
+    """Own states driven linearly by the velocity, with a wrench linear in them (compiled form).
+
+    x_{n+1} = Phi x_n + Ga u_n + Gb u_{n+1},  wrench = -C x  (earth-frame force, moment about G)
+
+    with u = [v_G, omega] both in the earth frame (the frame of linear seakeeping), u_{n+1} from
+    the velocity MuJoCo's step produced with the orientation at t_n: the exact first-order-hold
+    update of a state-space radiation memory (Cummins 1962; Perez & Fossen 2008).
+
+    Attributes
+    ----------
+    Phi : (n, n); Ga, Gb : (n, 6); C : (6, n).
+    """
+
+    Phi: np.ndarray
+    Ga: np.ndarray
+    Gb: np.ndarray
+    C: np.ndarray
+
+
+@dataclass(frozen=True)
+class HarmonicLoad:
+    """A sum of harmonic wave loads, declared as data (compiled form).
+
+    wrench(t) = r(t) sum_j [XX_j cos(theta_j) + XX_{n+j} sin(theta_j)],
+    theta = [x_G, y_G, 1, t] @ M (M (4, n): wavenumber components, phases, -omega_e), with the
+    ramp r(t) = (1 - cos(pi t / T_ramp)) / 2 for t < T_ramp; earth-frame force, moment about G.
+
+    Attributes
+    ----------
+    M : (4, n); XX : (2n, 6); ramp : float, T_ramp [s] (0: none).
+    """
+
+    M: np.ndarray
+    XX: np.ndarray
+    ramp: float
+
+
+@dataclass(frozen=True)
 class Parameter:
     """One scenario-file parameter of a plugin, for its catalogue entry and key check.
 
@@ -330,6 +386,17 @@ class Plugin:
         """The load as :class:`LinearTerms` when it is exactly linear in the state, else None."""
         return None
 
+    def compiled_terms(self):
+        """The load as declared data the core can compile: a tuple of :class:`LinearTerms`,
+        :class:`VelocityDamping`, :class:`LinearStates` and :class:`HarmonicLoad` whose sum is
+        exactly this plugin's ``force`` (and whose states are its ``advance``), or None.
+
+        Called after ``setup``. Plugins that return terms run in the core's compiled step
+        (:mod:`mjship.sim.fast`) when every plugin of the run can; ``force`` stays the reference.
+        """
+        terms = self.linear_terms()
+        return None if terms is None else (LinearTerms(*terms),)
+
     def initial_state(self):
         """Initial own state, shape (n_states,)."""
         return np.zeros(self.n_states)
@@ -402,5 +469,5 @@ def edit_spec_namespaced(plugin, spec, ctx: SpecContext, file=None):
     return spec
 
 
-__all__ = ["Plugin", "Parameter", "ShipState", "ShipStates", "LinearTerms", "SpecContext",
-           "SetupContext", "edit_spec_namespaced"]
+__all__ = ["Plugin", "Parameter", "ShipState", "ShipStates", "LinearTerms", "VelocityDamping",
+           "LinearStates", "HarmonicLoad", "SpecContext", "SetupContext", "edit_spec_namespaced"]

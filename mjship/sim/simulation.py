@@ -16,8 +16,32 @@ import numpy as np
 from mjship.errors import InputError
 from mjship.sim import registry
 from mjship.sim.builder import HULL, build_model
-from mjship.sim.plugin import SetupContext, ShipState
+from mjship.sim.plugin import Plugin, SetupContext, ShipState
 from mjship.sim.recorder import Recorder
+
+
+def hull_state(t, qpos, qvel, xmat, eq, acc, U):
+    """A :class:`ShipState` from one hull's MuJoCo arrays.
+
+    Parameters
+    ----------
+    t : float [s]; qpos : (7,) free-joint position; qvel : (6,) its velocity; xmat : (9,) the
+    body's rotation (row-major, after kinematics); eq : (6,) the calm-water equilibrium;
+    acc : (6,) last generalised acceleration; U : float, mean forward speed [m/s].
+    """
+    R = np.array(xmat, float).reshape(3, 3)
+    nu = np.array(qvel[0:6], float)
+    r = R.ravel().tolist()
+    r20 = r[6]
+    roll = math.atan2(r[7], r[8])
+    pitch = -math.asin(-1.0 if r20 < -1.0 else (1.0 if r20 > 1.0 else r20))
+    yaw = math.atan2(r[3], r[0])
+    p = qpos[0:3].tolist()
+    e = eq
+    eta = np.array((p[0] - e[0], p[1] - e[1], p[2] - e[2], roll, pitch - e[4], yaw))
+    return ShipState(t=t, pos=np.array(p), R=R, euler=np.array((roll, pitch, yaw)),
+                     vel=nu[:3], omega=nu[3:], omega_earth=R @ nu[3:], eta=eta, nu=nu,
+                     acc=acc, U=U)
 
 
 class Simulation:
@@ -29,9 +53,11 @@ class Simulation:
     ``wall_time`` [s] and, when a plugin raised, ``partial`` (the record so far).
     """
 
-    def __init__(self, scenario, ship=None):
+    def __init__(self, scenario, ship=None, compiled=None):
         """Build the model and the plugins of ``scenario`` (a :class:`Scenario`, not changed;
-        ``self.scenario`` is its resolved copy). ``ship`` overrides the scenario's ship file."""
+        ``self.scenario`` is its resolved copy). ``ship`` overrides the scenario's ship file.
+        ``compiled``: step the plugins' declared terms in the compiled kernel
+        (:mod:`mjship.sim.fast`); None chooses it when numba is there and a plugin can."""
         from mjship.ship import Ship
 
         self.ship = ship if ship is not None else Ship.from_toml(scenario.ship_path)
@@ -94,6 +120,7 @@ class Simulation:
                         lim.get("max_speed", 1e3))
         self._badqacc = int(mujoco.mjtWarning.mjWARN_BADQACC)
         self._prepare_solver()
+        self.compiled = self._prepare_compiled(compiled)
 
     def _resolve_speed(self, scenario):
         """The scenario with one mean forward speed for the run: its ``speed`` moves the sea's
@@ -114,19 +141,8 @@ class Simulation:
     def state(self):
         """ShipState of the hull from MuJoCo's current qpos/qvel (after kinematics)."""
         d = self.data
-        R = d.xmat[self.hull_id].reshape(3, 3).copy()
-        nu = d.qvel[0:6].copy()
-        r = R.ravel().tolist()
-        r20 = r[6]
-        roll = math.atan2(r[7], r[8])
-        pitch = -math.asin(-1.0 if r20 < -1.0 else (1.0 if r20 > 1.0 else r20))
-        yaw = math.atan2(r[3], r[0])
-        p = d.qpos[0:3].tolist()
-        e = self.eq
-        eta = np.array((p[0] - e[0], p[1] - e[1], p[2] - e[2], roll, pitch - e[4], yaw))
-        return ShipState(t=self.t, pos=np.array(p), R=R, euler=np.array((roll, pitch, yaw)),
-                         vel=nu[:3], omega=nu[3:], omega_earth=R @ nu[3:], eta=eta, nu=nu,
-                         acc=self._acc, U=self.U)
+        return hull_state(self.t, d.qpos[:7], d.qvel[:6], d.xmat[self.hull_id], self.eq,
+                          self._acc, self.U)
 
     # -- stepping -------------------------------------------------------------------------
     def _prepare_solver(self):
@@ -140,6 +156,44 @@ class Simulation:
             Mb[:3, :3] = self.ship.mass * np.eye(3)
             Mb[3:, 3:] = self.ship.inertia
             self._inv = np.linalg.inv(Mb + self.A_inf)
+
+    def _prepare_compiled(self, wanted):
+        """Pack the plugins' compiled terms for :func:`mjship.sim.fast.step_kernel`; returns
+        whether the run uses it (the Python path stays the reference)."""
+        from mjship.sim import fast
+
+        if wanted is False or (wanted is None and not fast.HAVE_NUMBA):
+            return False
+        if not self._lone:
+            if wanted:
+                raise InputError("the compiled step needs a lone hull (no plugin bodies)",
+                                 file=self.scenario.file, field="plugins")
+            return False
+        terms, self._py = [], []
+        for i, p in enumerate(self.plugins):
+            if p.force_free:
+                continue
+            t = p.compiled_terms()
+            if t is None:
+                self._py.append(i)
+            else:
+                terms += [(i, term) for term in t]
+        if not terms and wanted is None:
+            return False
+        prog = fast.Program(len(self.plugins), self.dt)
+        lim = self._limits
+        Mb = np.zeros((6, 6))
+        Mb[:3, :3] = self.ship.mass * np.eye(3)
+        Mb[3:, 3:] = self.ship.inertia
+        prog.add_member(terms, self.eq, [lim[0], lim[1], lim[2], self.eq[2] - self.ship.depth],
+                        self.A_inf, Mb, 0, 0, self.hull_id)
+        self._fb, self._ib, self._heads = prog.finish()
+        for owner, off, n in prog.state_views[0]:
+            self._fb[off:off + n] = self.states[owner]
+            self.states[owner] = self._fb[off:off + n]   # the plugin's state, advanced in place
+        self._ff = self._fb[self._heads[0, fast.H_FORCE]:][:6 * len(self.plugins)].reshape(-1, 6)
+        self._compiled_rows = sorted({i for i, _ in terms})
+        return True
 
     def _loads(self):
         """Kinematics at the current state, every plugin's force: (state, generalised force)."""
@@ -227,6 +281,8 @@ class Simulation:
             from tqdm import tqdm
             bar = tqdm(total=n_steps, unit="step", desc="simulate", leave=False)
         t0 = _time.perf_counter()
+        if self.compiled:
+            return self._run_compiled(rec, n_steps, every, bar, t0)
         try:
             for k in range(n_steps):
                 self.step(rec if k % every == 0 else None)
@@ -249,6 +305,112 @@ class Simulation:
             if bar is not None:
                 bar.close()
         return self._dataset(rec)
+
+    def _run_compiled(self, rec, n_steps, every, bar, t0):
+        """The step loop with the compiled kernel (see :meth:`run`; same record)."""
+        from mjship.sim import fast
+
+        m, d = self.model, self.data
+        args = (d.qpos, d.qvel, d.xmat, d.qfrc_passive, d.qfrc_bias, d.qfrc_applied)
+        ext = np.zeros((1, 6))
+        events = np.zeros(1, np.int64)
+        fb, ib, heads = self._fb, self._ib, self._heads
+        py = self._py
+        py_stateful = [i for i in py if self.plugins[i].n_states]
+        kernel = fast.step_kernel
+        steppers = None if py else fast.mujoco_steppers()
+        try:
+            if steppers is not None:
+                self._loop_compiled(steppers, rec, n_steps, every, bar)
+                return self._dataset(rec)
+            for k in range(n_steps + 1):
+                mujoco.mj_step1(m, d)
+                st = None
+                if py:
+                    st = self.state()
+                    ext[0] = 0.0
+                    for i in py:
+                        fi = self.plugins[i].force(self.t, st, self.states[i])
+                        self._forces[i] = fi
+                        ext[0] += fi
+                kernel(self.t, self.dt, *args, ext, fb, ib, heads, events)
+                code = int(events[0])
+                if code:
+                    self.event, self.event_message = fast.EVENTS[code], fast.EVENT_TEXT[code]
+                    self.event_time = self.t
+                    if self.event != "diverged":
+                        self._record_compiled(rec, st)
+                    break
+                if k == n_steps or k % every == 0:
+                    self._record_compiled(rec, st)
+                    if k == n_steps:
+                        break
+                mujoco.mj_step2(m, d)
+                if py:
+                    self._acc = d.qacc[:6].copy()
+                    if py_stateful:
+                        st.nu_next = d.qvel[:6].copy()
+                        for i in py_stateful:
+                            self.states[i] = self.plugins[i].advance(self.dt, self.t, st,
+                                                                     self.states[i])
+                self.t += self.dt
+                if bar is not None and k % 500 == 499:
+                    bar.update(500)
+        except Exception as exc:
+            self.event, self.event_time, self.event_message = "error", self.t, repr(exc)
+            self.partial = self._dataset(rec)
+            raise
+        finally:
+            self.wall_time = _time.perf_counter() - t0
+            if bar is not None:
+                bar.close()
+        return self._dataset(rec)
+
+    def _loop_compiled(self, steppers, rec, n_steps, every, bar):
+        """The whole loop compiled, MuJoCo called from the kernel's loop (no Python plugin):
+        back in Python only to record."""
+        from mjship.sim import fast
+
+        m, d = self.model, self.data
+        args = (d.qpos, d.qvel, d.xmat, d.qfrc_passive, d.qfrc_bias, d.qfrc_applied,
+                np.zeros((1, 6)), self._fb, self._ib, self._heads)
+        events = np.zeros(1, np.int64)
+        k, resume, done = 0, False, 0
+        while True:
+            k, self.t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
+                                          resume, self.t, self.dt, k, n_steps, every, *args,
+                                          events)
+            resume = True
+            if new:
+                code = int(events[0])
+                self.event, self.event_message = fast.EVENTS[code], fast.EVENT_TEXT[code]
+                self.event_time = self.t
+                if self.event != "diverged":
+                    self._record_compiled(rec, None)
+                break
+            self._record_compiled(rec, None)
+            if bar is not None and k - done >= 500:
+                bar.update(k - done)
+                done = k
+            if k >= n_steps:
+                break
+
+    def _record_compiled(self, rec, st):
+        """Record the current instant of the compiled loop: the kernel's wrench per compiled
+        plugin; plugins' outputs refreshed by one call of their Python ``force``."""
+        for i in self._compiled_rows:
+            self._forces[i] = self._ff[i]
+        outs = {}
+        for i, (name, p) in enumerate(zip(self.plugin_names, self.plugins)):
+            if type(p).outputs is Plugin.outputs:
+                continue
+            if i in self._compiled_rows:
+                if st is None:
+                    st = self.state()
+                p.force(self.t, st, self.states[i])
+            for key, val in p.outputs().items():
+                outs[f"{name}_{key}"] = val
+        rec.record(self.t, self.data.qpos, self.data.qvel, self._forces, outs)
 
     def _record(self, rec, st):
         forces = self._forces
@@ -283,7 +445,7 @@ def _version():
         return "unknown"
 
 
-def simulate(scenario, ship=None, progress=False):
+def simulate(scenario, ship=None, progress=False, compiled=None):
     """Build and run a scenario.
 
     Parameters
@@ -294,6 +456,8 @@ def simulate(scenario, ship=None, progress=False):
         Overrides the scenario's ship file.
     progress : bool
         Show a progress bar.
+    compiled : bool or None
+        Use the compiled step (:mod:`mjship.sim.fast`); None: when it can.
 
     Returns
     -------
@@ -304,5 +468,5 @@ def simulate(scenario, ship=None, progress=False):
 
     if not isinstance(scenario, Scenario):
         scenario = Scenario.from_toml(scenario)
-    sim = Simulation(scenario, ship)
+    sim = Simulation(scenario, ship, compiled=compiled)
     return sim.run(progress=progress), sim

@@ -1,0 +1,440 @@
+"""The compiled step: every plugin's declared terms evaluated in one kernel per step.
+
+Plugins that declare their load as data (:meth:`mjship.sim.plugin.Plugin.compiled_terms`:
+linear terms, velocity damping, state-space memory, harmonic wave loads) are packed into flat
+arrays once; then each step, between ``mj_step1`` and ``mj_step2``, one numba kernel builds the
+state of every hull from MuJoCo's arrays, advances the plugins' linear states over the previous
+step, sums the loads, solves the exact infinite-frequency added-mass system and checks the end
+events. Plain Python plugins still run beside it (their wrench enters as ``ext``). The same
+kernel steps one hull or N hulls of a batch (members), each member with its own terms.
+
+The arithmetic is the Python path's (:mod:`mjship.sim.simulation`), term by term, so both give
+the same trajectories to round-off (tests/test_fast_step.py). Without numba (or with
+``MJSHIP_NO_NUMBA=1``) the same kernel runs as plain Python: correct, but slow.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+
+from mjship.sim.plugin import HarmonicLoad, LinearStates, LinearTerms, VelocityDamping
+
+try:
+    if os.environ.get("MJSHIP_NO_NUMBA"):
+        raise ImportError
+    from numba import njit
+    HAVE_NUMBA = True
+except ImportError:  # pragma: no cover - the fallback is exercised with MJSHIP_NO_NUMBA=1
+    HAVE_NUMBA = False
+
+    def njit(*args, **kwargs):
+        """Identity decorator when numba is absent."""
+        if args and callable(args[0]):
+            return args[0]
+        return lambda f: f
+
+# term kinds in the integer program
+K_LINEAR, K_VELOCITY, K_STATES, K_HARMONIC = 0, 1, 2, 3
+# event codes (0: none)
+EVENTS = {1: "diverged", 2: "diverged", 3: "capsize", 4: "capsize", 5: "sinking"}
+EVENT_TEXT = {1: "non-finite state (the integration blew up)",
+              2: "speed beyond the limit", 3: "roll beyond the capsize limit",
+              4: "pitch beyond the limit", 5: "G sank a full hull depth below its equilibrium"}
+
+# member header (int64) layout: offsets into the float buffer and the program
+H_NREC, H_REC, H_FEQ, H_FA, H_FMINV, H_FACC, H_FR0, H_FU0, H_FORCE, H_QPOS, H_QVEL, H_XMAT, \
+    H_PLUG, H_HASA, H_STARTED, H_WORK, H_SIZE = range(17)
+# phasor recurrences of the harmonic loads are re-synchronised with exact trigonometry this often
+RESYNC = 256
+# float block per member: eq(6) limits(4: roll, pitch, speed, z_min) A(36) Minv(36) acc(6)
+# R0(9) u0(6)
+
+
+def _coo(M):
+    M = np.asarray(M, float)
+    r, c = np.nonzero(M)
+    return r.astype(np.int64), c.astype(np.int64), M[r, c]
+
+
+class Program:
+    """The packed terms of one or more members (hulls), ready for :func:`step_kernel`.
+
+    Parameters
+    ----------
+    n_plugins : int
+        Plugins per member (rows of the per-member force table).
+    dt : float
+        Time step [s] (the harmonic loads' phasor recurrence).
+    """
+
+    def __init__(self, n_plugins, dt):
+        self.n_plugins = n_plugins
+        self.dt = float(dt)
+        self._f = []        # float chunks
+        self._i = []        # int chunks
+        self._nf = 0
+        self._ni = 0
+        self.headers = []
+        self.state_views = []   # per member: list of (plugin index, offset, n) of linear states
+
+    def _float(self, a):
+        a = np.ascontiguousarray(np.asarray(a, float).ravel())
+        off = self._nf
+        self._f.append(a)
+        self._nf += a.size
+        return off
+
+    def _int(self, a):
+        a = np.asarray(a, np.int64).ravel()
+        off = self._ni
+        self._i.append(a)
+        self._ni += a.size
+        return off
+
+    def add_member(self, terms, eq, limits, A_inf, M_rigid, qposadr, dofadr, body):
+        """Pack one hull.
+
+        Parameters
+        ----------
+        terms : list of (plugin index, term)
+            The declared terms of its plugins.
+        eq : (6,) calm-water equilibrium [m, rad]; limits : (4,) capsize roll, max pitch [rad],
+            max speed [m/s], lowest z of G [m].
+        A_inf : (6, 6) summed infinite-frequency added mass; M_rigid : (6, 6) the rigid-body
+            mass matrix in the free joint's coordinates.
+        qposadr, dofadr, body : int
+            The hull's free-joint addresses and body id in the MuJoCo model.
+        """
+        fe = self._float(eq)
+        self._float(limits)
+        fa = self._float(A_inf)
+        fm = self._float(np.linalg.inv(np.asarray(M_rigid) + np.asarray(A_inf)))
+        facc = self._float(np.zeros(6))
+        fr0 = self._float(np.eye(3))
+        fu0 = self._float(np.zeros(6))
+        fforce = self._float(np.zeros((self.n_plugins, 6)))
+        n_max = max([t.Phi.shape[0] for _, t in terms if isinstance(t, LinearStates)] + [0])
+        fwork = self._float(np.zeros(64 + n_max))
+        views = []
+        recs = []
+        for owner, term in terms:
+            recs.append(self._record(owner, term, views))
+        rec = self._int(np.concatenate(recs) if recs else np.zeros(0))
+        self.headers.append([len(recs), rec, fe, fa, fm, facc, fr0, fu0, fforce, qposadr,
+                             dofadr, body, self.n_plugins, int(np.any(A_inf)), 0, fwork])
+        self.state_views.append(views)
+
+    def _record(self, owner, term, views):
+        """One term as an int record [kind, owner, ...offsets] (length 8)."""
+        if isinstance(term, LinearTerms):
+            off = self._float(np.concatenate([np.ravel(term.f0), np.ravel(term.K),
+                                              np.ravel(term.D)]))
+            return np.array([K_LINEAR, owner, off, 0, 0, 0, 0, 0])
+        if isinstance(term, VelocityDamping):
+            off = self._float(np.concatenate([np.ravel(term.B1), np.ravel(term.B2),
+                                              np.ravel(term.B3)]))
+            return np.array([K_VELOCITY, owner, off, 0, 0, 0, 0, 0])
+        if isinstance(term, LinearStates):
+            n = term.Phi.shape[0]
+            x = self._float(np.zeros(n))
+            views.append((owner, x, n))
+            parts = []
+            for M in (term.Phi, term.Ga, term.Gb, term.C):
+                r, c, v = _coo(M)
+                parts.append((self._int(r), self._int(c), self._float(v), r.size))
+            coo = self._int([q for p in parts for q in p])
+            return np.array([K_STATES, owner, x, n, coo, 0, 0, 0])
+        if isinstance(term, HarmonicLoad):
+            M = np.asarray(term.M, float)
+            n = M.shape[1]
+            off = self._float(np.concatenate([M.ravel(), np.ravel(term.XX)]))
+            self._float([term.ramp])
+            # phasor state: t_last, count, mean-position flag, cos, sin, cos(d), sin(d) per
+            # component (theta = c0 - omega t when the phases do not follow G: exact rotation)
+            mean = float(not np.any(M[:2]))
+            d = M[3] * self.dt
+            ph = self._float(np.concatenate([[0.0, 0.0, mean], np.zeros(2 * n), np.cos(d),
+                                             np.sin(d)]))
+            return np.array([K_HARMONIC, owner, off, n, ph, 0, 0, 0])
+        raise TypeError(f"not a compiled term: {type(term).__name__}")
+
+    def finish(self):
+        """The packed arrays: (float buffer, int program, member headers)."""
+        fb = np.concatenate(self._f) if self._f else np.zeros(0)
+        ib = np.concatenate(self._i) if self._i else np.zeros(0, np.int64)
+        heads = np.array(self.headers, np.int64).reshape(len(self.headers), -1)
+        return fb, ib, heads
+
+
+@njit(cache=True)
+def _gen_from_wrench(w, R, out):
+    """out += [F, R^T M] (a wrench to the free joint's generalised force)."""
+    for i in range(3):
+        out[i] += w[i]
+        out[3 + i] += R[0, i] * w[3] + R[1, i] * w[4] + R[2, i] * w[5]
+
+
+@njit(cache=True)
+def _coo_mv(ib, fb, base, x, out, sign):
+    """out += sign * M x for the COO block described at ib[base:base+4]."""
+    r0, c0, v0, nnz = ib[base], ib[base + 1], ib[base + 2], ib[base + 3]
+    for k in range(nnz):
+        out[ib[r0 + k]] += sign * fb[v0 + k] * x[ib[c0 + k]]
+
+
+@njit(cache=True)
+def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib,
+            head, events):
+    """One hull's step (see :func:`step_kernel`)."""
+    nrec, rec, fe, fa, fm = head[H_NREC], head[H_REC], head[H_FEQ], head[H_FA], head[H_FMINV]
+    facc, fr0, fu0, fforce = head[H_FACC], head[H_FR0], head[H_FU0], head[H_FORCE]
+    qa, da, body, nplug = head[H_QPOS], head[H_QVEL], head[H_XMAT], head[H_PLUG]
+    if events[m] != 0:  # a finished member stays where it ended
+        for i in range(6):
+            qvel[da + i] = 0.0
+            qfrc_applied[da + i] = qfrc_bias[da + i] - qfrc_passive[da + i]
+        return
+    wk = head[H_WORK]
+    R = fb[wk:wk + 9].reshape((3, 3))
+    for i in range(3):
+        for j in range(3):
+            R[i, j] = xmat[body, 3 * i + j]
+    nu = fb[wk + 9:wk + 15]
+    for i in range(6):
+        nu[i] = qvel[da + i]
+    # earth-frame velocity with the orientation of the previous step: the linear states' input
+    u1 = fb[wk + 15:wk + 21]
+    for i in range(3):
+        u1[i] = nu[i]
+        u1[3 + i] = (fb[fr0 + 3 * i] * nu[3] + fb[fr0 + 3 * i + 1] * nu[4]
+                     + fb[fr0 + 3 * i + 2] * nu[5])
+    started = head[H_STARTED] != 0
+    # state (as Simulation.state)
+    r20 = R[2, 0]
+    roll = math.atan2(R[2, 1], R[2, 2])
+    pitch = -math.asin(-1.0 if r20 < -1.0 else (1.0 if r20 > 1.0 else r20))
+    yaw = math.atan2(R[1, 0], R[0, 0])
+    eta = fb[wk + 21:wk + 27]
+    for i in range(3):
+        eta[i] = qpos[qa + i] - fb[fe + i]
+    eta[3], eta[4], eta[5] = roll, pitch - fb[fe + 4], yaw
+    # events on the state the previous step produced
+    code = 0
+    fin = True
+    for i in range(7):
+        fin = fin and math.isfinite(qpos[qa + i])
+    for i in range(6):
+        fin = fin and math.isfinite(nu[i])
+    if not fin:
+        code = 1
+    elif math.sqrt(nu[0] ** 2 + nu[1] ** 2 + nu[2] ** 2) > fb[fe + 8]:
+        code = 2
+    elif abs(roll) > fb[fe + 6]:
+        code = 3
+    elif abs(pitch) > fb[fe + 7]:
+        code = 4
+    elif qpos[qa + 2] < fb[fe + 9]:
+        code = 5
+    omega_e = fb[wk + 27:wk + 30]
+    for i in range(3):
+        omega_e[i] = R[i, 0] * nu[3] + R[i, 1] * nu[4] + R[i, 2] * nu[5]
+    u0 = fb[wk + 30:wk + 36]
+    for i in range(3):
+        u0[i] = nu[i]
+        u0[3 + i] = omega_e[i]
+    qf = fb[wk + 36:wk + 42]
+    for i in range(6):
+        qf[i] = 0.0
+    forces = fb[fforce:fforce + 6 * nplug]
+    for i in range(6 * nplug):
+        forces[i] = 0.0
+    w = fb[wk + 42:wk + 48]
+    g = fb[wk + 48:wk + 54]
+    for k in range(nrec):
+        b = rec + 8 * k
+        kind, owner, off = ib[b], ib[b + 1], ib[b + 2]
+        frow = 6 * owner
+        if kind == K_LINEAR or kind == K_VELOCITY:
+            for i in range(6):
+                g[i] = 0.0
+            if kind == K_LINEAR:
+                for i in range(6):
+                    s = fb[off + i]
+                    for j in range(6):
+                        s -= fb[off + 6 + 6 * i + j] * eta[j] + fb[off + 42 + 6 * i + j] * nu[j]
+                    g[i] = s
+            else:
+                for i in range(6):
+                    s = 0.0
+                    for j in range(6):
+                        s += fb[off + 6 * i + j] * nu[j]
+                    v = nu[i]
+                    g[i] = -(s + fb[off + 36 + i] * abs(v) * v + fb[off + 42 + i] * v * v * v)
+            for i in range(6):
+                qf[i] += g[i]
+            for i in range(3):
+                forces[frow + i] += g[i]
+                forces[frow + 3 + i] += R[i, 0] * g[3] + R[i, 1] * g[4] + R[i, 2] * g[5]
+        elif kind == K_STATES:
+            xo, n, coo = off, ib[b + 3], ib[b + 4]
+            x = fb[xo:xo + n]
+            if started:  # x_{n+1} = Phi x_n + Ga u_n + Gb u_{n+1}
+                xn = fb[wk + 64:wk + 64 + n]
+                for i in range(n):
+                    xn[i] = 0.0
+                _coo_mv(ib, fb, coo, x, xn, 1.0)
+                _coo_mv(ib, fb, coo + 4, fb[fu0:fu0 + 6], xn, 1.0)
+                _coo_mv(ib, fb, coo + 8, u1, xn, 1.0)
+                for i in range(n):
+                    x[i] = xn[i]
+            for i in range(6):
+                w[i] = 0.0
+            _coo_mv(ib, fb, coo + 12, x, w, -1.0)
+            _gen_from_wrench(w, R, qf)
+            for i in range(6):
+                forces[frow + i] += w[i]
+        else:  # harmonic load
+            n = ib[b + 3]
+            ramp_t = fb[off + 16 * n]
+            r = 1.0
+            if ramp_t > 0.0 and t < ramp_t:
+                r = 0.0 if t <= 0.0 else 0.5 * (1.0 - math.cos(math.pi * t / ramp_t))
+            w0 = w1 = w2 = w3 = w4 = w5 = 0.0
+            x0, y0 = qpos[qa], qpos[qa + 1]
+            xx = off + 4 * n
+            ph = ib[b + 4]
+            pc, ps, pcd, psd = ph + 3, ph + 3 + n, ph + 3 + 2 * n, ph + 3 + 3 * n
+            rotate = (fb[ph + 2] != 0.0 and 0.0 < fb[ph + 1] < RESYNC
+                      and abs(t - fb[ph] - dt) <= 1e-9 * max(1.0, abs(t)))
+            for j in range(n):
+                if rotate:  # cos/sin(theta + d) from cos/sin(theta): one rotation
+                    c0, s0 = fb[pc + j], fb[ps + j]
+                    c = c0 * fb[pcd + j] - s0 * fb[psd + j]
+                    s = s0 * fb[pcd + j] + c0 * fb[psd + j]
+                else:
+                    th = (x0 * fb[off + j] + y0 * fb[off + n + j] + fb[off + 2 * n + j]
+                          + t * fb[off + 3 * n + j])
+                    c, s = math.cos(th), math.sin(th)
+                fb[pc + j], fb[ps + j] = c, s
+                jc, js = xx + 6 * j, xx + 6 * (n + j)
+                w0 += c * fb[jc] + s * fb[js]
+                w1 += c * fb[jc + 1] + s * fb[js + 1]
+                w2 += c * fb[jc + 2] + s * fb[js + 2]
+                w3 += c * fb[jc + 3] + s * fb[js + 3]
+                w4 += c * fb[jc + 4] + s * fb[js + 4]
+                w5 += c * fb[jc + 5] + s * fb[js + 5]
+            fb[ph] = t
+            fb[ph + 1] = fb[ph + 1] + 1.0 if rotate else 1.0
+            w[0], w[1], w[2], w[3], w[4], w[5] = r * w0, r * w1, r * w2, r * w3, r * w4, r * w5
+            _gen_from_wrench(w, R, qf)
+            for i in range(6):
+                forces[frow + i] += w[i]
+    for i in range(6):
+        w[i] = ext[m, i]
+    _gen_from_wrench(w, R, qf)
+    # (M + A_inf) qacc = passive - bias + qf, qfrc_applied = qf - A_inf qacc
+    rhs = fb[wk + 54:wk + 60]
+    for i in range(6):
+        rhs[i] = qfrc_passive[da + i] - qfrc_bias[da + i] + qf[i]
+    acc = fb[facc:facc + 6]
+    if head[H_HASA] != 0:
+        for i in range(6):
+            s = 0.0
+            for j in range(6):
+                s += fb[fm + 6 * i + j] * rhs[j]
+            acc[i] = s
+        for i in range(6):
+            s = qf[i]
+            for j in range(6):
+                s -= fb[fa + 6 * i + j] * acc[j]
+            qfrc_applied[da + i] = s
+    else:
+        for i in range(6):
+            s = 0.0
+            for j in range(6):
+                s += fb[fm + 6 * i + j] * rhs[j]
+            acc[i] = s
+            qfrc_applied[da + i] = qf[i]
+    if code == 0:  # a step that would leave the finite range ends the member before MuJoCo
+        for i in range(6):
+            if not math.isfinite(acc[i]) or abs(acc[i]) > 1e9:
+                code = 1
+    for i in range(3):
+        for j in range(3):
+            fb[fr0 + 3 * i + j] = R[i, j]
+    for i in range(6):
+        fb[fu0 + i] = u0[i]
+    head[H_STARTED] = 1
+    events[m] = code
+
+
+@njit(cache=True)
+def step_kernel(t, dt, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib,
+                heads, events):
+    """One step of every member that has not ended.
+
+    Per member: advance its linear states over the previous step (input: the earth-frame
+    velocity at the step's start and end, both with the orientation at the start), build its
+    state, evaluate its terms (the wrench of each owner plugin is kept for the record), add the
+    Python plugins' wrench ``ext[m]``, solve (M + A_inf) qacc = passive - bias + Q and set
+    ``qfrc_applied = Q - A_inf qacc`` (as :class:`mjship.sim.simulation.Simulation`), and set
+    ``events[m]`` (0: none; see :data:`EVENTS`) from the state at the step's start and from a
+    non-finite or runaway acceleration (so that MuJoCo never integrates a blown-up member).
+    A member with an event is held still from then on.
+    """
+    for m in range(heads.shape[0]):
+        _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib,
+                heads[m], events)
+
+
+def mujoco_steppers():
+    """``mj_step1`` and ``mj_step2`` of the loaded MuJoCo library as ctypes functions taking
+    the model and data addresses, so that a compiled loop can call MuJoCo directly; None when
+    the library cannot be found."""
+    global _STEPPERS
+    if _STEPPERS is None:
+        import ctypes
+        import glob
+
+        import mujoco
+        found = sorted(glob.glob(os.path.join(os.path.dirname(mujoco.__file__), "libmujoco*.so*")))
+        if not found:
+            _STEPPERS = False
+        else:
+            lib = ctypes.CDLL(found[0])
+            proto = ctypes.CFUNCTYPE(None, ctypes.c_int64, ctypes.c_int64)
+            _STEPPERS = (proto(("mj_step1", lib)), proto(("mj_step2", lib)))
+    return _STEPPERS or None
+
+
+_STEPPERS = None
+
+
+@njit(cache=True)
+def advance(step1, step2, maddr, daddr, resume, t, dt, k, k_end, every, qpos, qvel, xmat,
+            qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib, heads, events):
+    """Step until the caller has something to do: a record instant (k % every == 0), the last
+    step (k == k_end) or a member's new event. With ``resume`` it first finishes the pending
+    step (``mj_step2``, t += dt, k += 1). Returns (k, t, new_event): the state is then after
+    ``mj_step1`` and the kernel at step k, before its ``mj_step2``."""
+    while True:
+        if resume:
+            step2(maddr, daddr)
+            t += dt
+            k += 1
+        resume = True
+        step1(maddr, daddr)
+        before = 0
+        for m in range(events.size):
+            before += events[m] != 0
+        step_kernel(t, dt, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb,
+                    ib, heads, events)
+        after = 0
+        for m in range(events.size):
+            after += events[m] != 0
+        if after > before:
+            return k, t, True
+        if k >= k_end or k % every == 0:
+            return k, t, False
