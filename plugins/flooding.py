@@ -21,6 +21,11 @@ omega_1^2 = (pi g / b) tanh(pi h / b) (Trincas, after Abramson 1966), damped on 
 statically they put the water's centre exactly at the quasi-static centre. ``"quasi_static"``:
 one rigid body at the quasi-static centre (the instantaneous free-surface level, no sloshing lag).
 
+Speed: with the default ROS2 method the per-step work (levels, snapshot, bodies, flows and
+their Jacobian, jet, the step, the outputs) runs on compiled kernels (mjship/flooding/fast.py,
+``kernels = true``); ``kernels = false``, MJSHIP_NO_NUMBA=1 or a missing numba run the numpy
+reference path. The two agree per call to round-off (tests/test_flooding_fast.py).
+
 The added-weight method: the hull's buoyancy is that of the intact hull (the hydrostatics
 plugins), the floodwater is added mass. Gravity and inertia of the water come from MuJoCo.
 Theory: docs/theory/flooding.md and docs/theory/sloshing.md.
@@ -36,6 +41,7 @@ import mujoco
 import numpy as np
 
 from mjship.errors import InputError
+from mjship.flooding.fast import FastPath, available as fast_available
 from mjship.flooding.sloshing import FloodwaterBodies
 from mjship.sim.plugin import Parameter, Plugin
 from mjship.sim.params import Params
@@ -53,6 +59,10 @@ class Flooding(Plugin):
         Parameter("substeps", "1", "1", "ODE steps per simulation step"),
         Parameter("jet", "", "true", "include the water-jet reaction force"),
         Parameter("open_time", "s", "0", "added to every opening's own open_time"),
+        Parameter("kernels", "", "true",
+                  "compiled (numba) kernels for the per-step path of the ROS2 method; false, or "
+                  "MJSHIP_NO_NUMBA=1, or numba missing: the numpy reference path (same results "
+                  "to round-off)"),
     )
 
     def __init__(self, ship, params=None, scenario=None):
@@ -72,6 +82,12 @@ class Flooding(Plugin):
                              field=p.field("substeps"), value=sub)
         self.substeps = sub
         self.jet = bool(self.params.get("jet", True))
+        kern = self.params.get("kernels", True)
+        if not isinstance(kern, bool):
+            raise InputError("must be true or false", file=p.file, field=p.field("kernels"),
+                             value=kern)
+        self.kernels = kern
+        self.fast = None
         zeta = p.number("damping_ratio", 0.05, nonnegative=True)
         shift = p.number("open_time", 0.0, nonnegative=True)
         self.defn = ship.compartments()
@@ -111,6 +127,9 @@ class Flooding(Plugin):
         self.dt = ctx.dt
         self.sea = ctx.sea
         self.bodies.bind(ctx.model, ctx.prefix)
+        if self.kernels and self.method == "ros2" and fast_available():
+            self.fast = FastPath(self.fm, self.bodies, self.cog, self.sea)
+            self.fast.bind(ctx.model)
         R = np.zeros(9)
         mujoco.mju_quat2Mat(R, d.qpos[3:7])
         self._update(self.x0, d.qpos[:3].copy(), R.reshape(3, 3), 0.0)
@@ -121,6 +140,10 @@ class Flooding(Plugin):
         return self.x0.copy()
 
     def _update(self, x, pos, R, t):
+        if self.fast is not None:
+            snap = self.fast.pose(x, pos, R, t)
+            self._snap, self._x = snap, x
+            return snap
         fm, cs = self.fm, self.cs
         snap = fm.snapshot(x, pos, R, t, self.dt / self.substeps, self.sea,
                            explicit=self.method != "ros2")
@@ -137,6 +160,11 @@ class Flooding(Plugin):
     def force(self, t, state, x):
         """Update the floodwater bodies to the pose; return the jet reaction (or zero)."""
         snap = self._update(x, state.pos, state.R, t)
+        if self.fast is not None:
+            f = self.fast
+            self._flows = (f.q.copy(), f.m.copy(), f.dpw.copy())
+            self._jet = f.wrench.copy() if self.jet else np.zeros(6)
+            return self._jet
         if self.method == "ros2":
             # the Jacobian's batch holds the flows at x in its first row: evaluate once
             self._batch = self.fm.batch_flows(x, snap, t)
@@ -153,6 +181,11 @@ class Flooding(Plugin):
         """Integrate the flooding ODE over the step with the pose frozen."""
         snap = self._snap
         h = dt / self.substeps
+        if self.fast is not None:
+            for k in range(self.substeps):
+                x = self.fast.step(x, t + k * h, h)
+            self._x = x
+            return x
         for k in range(self.substeps):
             first = k == 0
             x = self.fm.step(x, snap, t + k * h, h, self.method, self._flows if first else None,
@@ -166,8 +199,12 @@ class Flooding(Plugin):
         if snap is None:
             return {}
         vw, _, _ = fm.split(x)
-        _, p, _ = fm.air_state(x)
-        s = fm.levels(vw, snap)
+        if self.fast is not None:
+            s, p, cons = self.fast.outputs(x, self.x0)
+        else:
+            _, p, _ = fm.air_state(x)
+            s = fm.levels(vw, snap)
+            cons = None
         out = {}
         ang = self.bodies.angles(self.data)
         for i, nm in enumerate(self.cs.names):
@@ -182,7 +219,7 @@ class Flooding(Plugin):
         for j, o in enumerate(fm.strips.openings):
             out[f"{o.name}_flow"] = float(q[j])
         out["water_mass"] = float(fm.rho * vw.sum())
-        out["conservation"] = float(fm.conservation_error(x, self.x0))
+        out["conservation"] = float(fm.conservation_error(x, self.x0)) if cons is None else cons
         out["jet_fy"] = float(self._jet[1])
         return out
 
