@@ -22,7 +22,10 @@ def add_parser(sub):
     p.add_argument("--plots", help="folder for plots (default with no scenario: <outdir>)")
     p.add_argument("--video", help="render an MP4/GIF of the run to this path")
     p.add_argument("--no-video", action="store_true", help="skip the default run's video")
-    p.add_argument("--progress", action="store_true", help="show a progress bar")
+    p.add_argument("--progress", action="store_true",
+                   help="show progress bars (the video's is shown anyway on a terminal)")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar for the video, even on a terminal")
     p.set_defaults(func=run)
 
 
@@ -64,5 +67,7 @@ def run(args):
             print(f"plot: {p}")
     if video:
         from mjship.render import render_record
-        print(f"video: {render_record(ds, video, fps=20.0, speedup=3.0, progress=args.progress)}")
+        # the video's progress bar: shown when asked, hidden when refused, else on a terminal
+        progress = False if args.no_progress else (True if args.progress else None)
+        print(f"video: {render_record(ds, video, fps=20.0, speedup=3.0, progress=progress)}")
     return 0 if ds.attrs["event"] in ("completed", "capsize", "sinking") else 3

@@ -21,10 +21,12 @@ from mjship.render.pose import (_record_quaternions, _smooth_heading,  # noqa: F
                                 frame_times, interpolate_pose, slerp)
 from mjship.render.sea import (SEA_RESOLUTION, SeaSurface, _sea_amplitude_bound,  # noqa: F401
                                _sea_patch_geometry)
-from mjship.render.video import _overlay_text, render_frames, render_record  # noqa: F401
+from mjship.render.video import (X264_PRESETS, VideoOptions, _overlay_text,  # noqa: F401
+                                 render_frames, render_record)
 from mjship.render.visual import (BOTTOM_RGBA, CAMERAS, HULL_RGBA, OCEAN_RGBA,  # noqa: F401
                                   SEA_RGBA, _camera, _split_at_waterline, build_visual_model)
 
 __all__ = ["CAMERAS", "SEA_RESOLUTION", "HULL_RGBA", "BOTTOM_RGBA", "SEA_RGBA", "OCEAN_RGBA",
            "WATER_RGBA", "SeaSurface", "build_visual_model", "frame_times", "interpolate_pose",
-           "render_frames", "render_record", "slerp", "triangle_geoms", "water_triangles"]
+           "render_frames", "render_record", "slerp", "triangle_geoms", "water_triangles",
+           "VideoOptions", "X264_PRESETS"]

@@ -1,6 +1,10 @@
 """Frames and video files (MP4, GIF) of a run record."""
 from __future__ import annotations
 
+import os
+import queue
+import sys
+import threading
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -53,6 +57,10 @@ class VideoOptions:
         Camera distance [ship lengths]; overrides the named camera's.
     overlay : bool
         Time, heave, roll and pitch in the top-left corner (frames at least 320 pixels wide).
+    preset : str
+        x264 speed preset of an MP4 (one of :data:`X264_PRESETS`): "veryfast" encodes a
+        640x480 frame in ~7-9 ms CPU against ~20 ms for x264's own default "medium", at about
+        the same file size for these pictures.
     """
 
     width: int = 640
@@ -65,6 +73,11 @@ class VideoOptions:
     elevation: float | None = None
     distance: float | None = None
     overlay: bool = True
+    preset: str = "veryfast"
+
+
+X264_PRESETS = ("ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow",
+                "slower", "veryslow")
 
 
 def _video_options(options, **given):
@@ -200,9 +213,15 @@ def render_frames(ds, times=None, width=640, height=480, camera="chase", ship=No
 
 
 def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase", speedup=1.0,
-                  progress=True, t_start=None, t_end=None, ship=None, elevation=None,
+                  progress=None, t_start=None, t_end=None, ship=None, elevation=None,
                   distance=None, overlay=True, *, options=None):
     """Render a record to an MP4 (H.264 through imageio-ffmpeg) or an animated GIF.
+
+    The frames are encoded in a background thread (and the ffmpeg process) while the next one
+    renders. The video is written to a temporary file beside ``out_path`` (``.NAME.partial-PID``
+    with the same extension) and renamed to ``out_path`` once complete: an error or an interrupt
+    (KeyboardInterrupt) during rendering removes the partial file and leaves any previous
+    ``out_path`` as it was.
 
     Parameters
     ----------
@@ -218,8 +237,8 @@ def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase",
         One of :data:`CAMERAS`.
     speedup : float
         Simulated seconds per video second.
-    progress : bool
-        Show a progress bar.
+    progress : bool, optional
+        Show a progress bar (tqdm, on stderr); default: when stderr is a terminal.
     t_start, t_end : float, optional
         Time window [s].
     ship : mjship.ship.Ship, optional
@@ -249,27 +268,121 @@ def render_record(ds, out_path, width=640, height=480, fps=25.0, camera="chase",
     ext = out_path.suffix.lower()
     if ext not in (".mp4", ".gif"):
         raise InputError("video file must end in .mp4 or .gif", field="out", value=str(out_path))
+    if progress is None:
+        progress = _is_terminal(sys.stderr)
     times = frame_times(ds, opts.fps, opts.speedup, opts.t_start, opts.t_end)
-    writer = _video_writer(out_path, ext, opts)
+    partial = _partial_path(out_path)
+    writer = _video_writer(partial, ext, opts)
     frames = render_frames(ds, times, ship=ship, options=opts)
+    encoder = _BackgroundWriter(writer)
+    done = False
     try:
         for frame in tqdm(frames, total=len(times), disable=not progress, unit="frame",
                           desc=f"render {out_path.name}"):
-            writer.append_data(frame)
+            encoder.append(frame)
+        encoder.finish()
+        writer.close()
+        os.replace(partial, out_path)
+        done = True
     finally:
         frames.close()
-        writer.close()
+        if not done:
+            encoder.abort()
+            try:
+                writer.close()
+            except Exception:   # noqa: BLE001  the error being raised matters, not ffmpeg's
+                pass
+            partial.unlink(missing_ok=True)
     return out_path
 
 
+def _is_terminal(stream):
+    """Whether ``stream`` is an interactive terminal (False for files, pipes, captured output)."""
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):   # no isatty, or a closed stream
+        return False
+
+
+def _partial_path(out_path):
+    """The temporary file a video is written to before it is renamed to ``out_path``: hidden,
+    beside it (same file system, so the rename is atomic), with the same extension (imageio picks
+    the format from it)."""
+    out_path = Path(out_path)
+    return out_path.with_name(f".{out_path.stem}.partial-{os.getpid()}{out_path.suffix}")
+
+
+class _BackgroundWriter:
+    """Feeds frames to an imageio writer from a thread, a few frames behind the renderer.
+
+    Parameters
+    ----------
+    writer : imageio writer
+        Anything with ``append_data(frame)``.
+    depth : int
+        Frames queued at most before :meth:`append` waits.
+    """
+
+    def __init__(self, writer, depth=4):
+        self.writer = writer
+        self.queue = queue.Queue(depth)
+        self.error = None
+        self._stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, name="mjship-video-writer", daemon=True)
+        self.thread.start()
+
+    def _run(self):
+        while True:
+            frame = self.queue.get()
+            if frame is None:
+                return
+            if self.error is None and not self._stop.is_set():
+                try:
+                    self.writer.append_data(frame)
+                except BaseException as exc:   # noqa: BLE001  re-raised in the caller's thread
+                    self.error = exc
+
+    def append(self, frame):
+        """Queue a frame (waits while the queue is full); raises the writer's error, if any."""
+        if self.error is not None:
+            raise self.error
+        self.queue.put(frame)
+
+    def finish(self):
+        """Write the queued frames and stop the thread; raises the writer's error, if any."""
+        self.queue.put(None)
+        self.thread.join()
+        if self.error is not None:
+            raise self.error
+
+    def abort(self):
+        """Drop the queued frames and stop the thread (after an error elsewhere)."""
+        self._stop.set()
+        while True:
+            try:
+                self.queue.get_nowait()
+            except queue.Empty:
+                break
+        try:
+            self.queue.put(None, timeout=5.0)
+        except queue.Full:
+            pass
+        self.thread.join(timeout=5.0)
+
+
 def _video_writer(out_path, ext, opts):
-    """imageio writer for an H.264 MP4 (even frame size) or a looping GIF."""
+    """imageio writer for an H.264 MP4 (even frame size, x264 preset ``opts.preset``) or a
+    looping GIF."""
     import imageio.v2 as imageio
 
     if ext == ".mp4":
         if opts.width % 2 or opts.height % 2:
             raise InputError("H.264 needs an even frame size", field="width/height",
                              value=(opts.width, opts.height))
+        if opts.preset not in X264_PRESETS:
+            raise InputError(f"unknown x264 preset (choose from {', '.join(X264_PRESETS)})",
+                             field="preset", value=opts.preset)
         return imageio.get_writer(out_path, fps=opts.fps, codec="libx264", quality=7,
-                                  macro_block_size=2, pixelformat="yuv420p")
+                                  macro_block_size=2, pixelformat="yuv420p",
+                                  output_params=["-preset", opts.preset])
     return imageio.get_writer(out_path, mode="I", duration=1000.0 / opts.fps, loop=0)
