@@ -298,6 +298,19 @@ def load_hydrodb(path):
     path = Path(path)
     if not path.exists():
         raise InputError("HydroDB file not found", file=str(path))
+    st = path.stat()
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _LOADED:
+        _LOADED.clear()   # one file kept: the batch members of a study read the same database
+        _LOADED[key] = _load_hydrodb(path)
+    return _LOADED[key].copy(deep=True)
+
+
+_LOADED = {}
+
+
+def _load_hydrodb(path):
+    """Read and normalise a HydroDB file (see :func:`load_hydrodb`)."""
     try:
         ds = xr.open_dataset(path, engine="h5netcdf").load()
     except Exception:  # netCDF3 files (scipy engine) from older tools

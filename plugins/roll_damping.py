@@ -31,6 +31,9 @@ _ALL = ("friction", "eddy", "lift", "wave", "bk_normal", "bk_hull")
 _DEFAULT = ("friction", "eddy", "lift", "bk_normal", "bk_hull")
 
 
+_STRIPS = {}
+
+
 def ikeda_velocity_forms(ship, omega, speed=0.0, components=_DEFAULT, wave_damping=0.0,
                          fit_amplitudes=np.radians(np.linspace(2.0, 30.0, 15)), stations=41,
                          turbulent_friction=True):
@@ -38,8 +41,11 @@ def ikeda_velocity_forms(ship, omega, speed=0.0, components=_DEFAULT, wave_dampi
     from mjship.rolldamping.hull import keel_strips, strips_from_ship
     from mjship.rolldamping.ikeda import ikeda
 
-    hull = strips_from_ship(ship, stations)
-    keels = keel_strips(ship)
+    key = (id(ship), int(stations))
+    if key not in _STRIPS or _STRIPS[key][0] is not ship:
+        _STRIPS.clear()   # the members of a batch share one ship: its strips are cut once
+        _STRIPS[key] = (ship, strips_from_ship(ship, stations), keel_strips(ship))
+    _, hull, keels = _STRIPS[key]
     amps = np.asarray(fit_amplitudes, float)
     res = ikeda(hull, np.full(amps.shape, float(omega)), amps, speed, wave_damping, keels,
                 rho=ship.rho, g=ship.g, turbulent_friction=turbulent_friction)

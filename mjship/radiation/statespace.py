@@ -9,6 +9,8 @@ entries; see docs/theory/radiation.md.
 """
 from __future__ import annotations
 
+import functools
+
 import warnings
 from dataclasses import dataclass
 
@@ -165,9 +167,9 @@ class StateSpace:
         """Number of states."""
         return self.A.shape[0]
 
-    @property
+    @functools.cached_property
     def poles(self):
-        """Eigenvalues of A [1/s]."""
+        """Eigenvalues of A [1/s] (computed once)."""
         return np.linalg.eigvals(self.A) if self.n else np.zeros(0)
 
     def response(self, omega):
@@ -229,13 +231,16 @@ class StateSpace:
         -------
         Phi : (n, n) array; G0 : (n, 6) array; G1 : (n, 6) array.
         """
-        n, m = self.n, self.B.shape[1]
-        M = np.zeros((n + 2 * m, n + 2 * m))
-        M[:n, :n] = self.A * dt
-        M[:n, n:n + m] = self.B * dt
-        M[n:n + m, n + m:] = np.eye(m)
-        E = scipy.linalg.expm(M)
-        return E[:n, :n], E[:n, n:n + m], E[:n, n + m:]
+        cache = self.__dict__.setdefault("_discrete", {})
+        if dt not in cache:   # the members of a batch share one fitted model and time step
+            n, m = self.n, self.B.shape[1]
+            M = np.zeros((n + 2 * m, n + 2 * m))
+            M[:n, :n] = self.A * dt
+            M[:n, n:n + m] = self.B * dt
+            M[n:n + m, n + m:] = np.eye(m)
+            E = scipy.linalg.expm(M)
+            cache[dt] = (E[:n, :n], E[:n, n:n + m], E[:n, n + m:])
+        return tuple(a.copy() for a in cache[dt])
 
     def max_dt(self, samples_per_period=10):
         """Longest time step that samples the fastest fitted mode adequately.

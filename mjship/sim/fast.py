@@ -52,10 +52,12 @@ RESYNC = 256
 # R0(9) u0(6)
 
 
-def _coo(M):
+def _csr(M):
+    """(indptr, columns, values) of the non-zeros of M, row by row."""
     M = np.asarray(M, float)
     r, c = np.nonzero(M)
-    return r.astype(np.int64), c.astype(np.int64), M[r, c]
+    indptr = np.searchsorted(r, np.arange(M.shape[0] + 1)).astype(np.int64)
+    return indptr, c.astype(np.int64), M[r, c]
 
 
 class Program:
@@ -138,14 +140,15 @@ class Program:
             return np.array([K_VELOCITY, owner, off, 0, 0, 0, 0, 0])
         if isinstance(term, LinearStates):
             n = term.Phi.shape[0]
-            x = self._float(np.zeros(n))
+            # z = [x (n), u_n (6), u_n+1 (6)]: the update is one sparse row pass over z
+            x = self._float(np.zeros(n + 12))
             views.append((owner, x, n))
-            parts = []
-            for M in (term.Phi, term.Ga, term.Gb, term.C):
-                r, c, v = _coo(M)
-                parts.append((self._int(r), self._int(c), self._float(v), r.size))
-            coo = self._int([q for p in parts for q in p])
-            return np.array([K_STATES, owner, x, n, coo, 0, 0, 0])
+            upd = _csr(np.hstack([term.Phi, term.Ga, term.Gb]))
+            out = _csr(term.C)
+            refs = []
+            for indptr, cols, vals in (upd, out):
+                refs += [self._int(indptr), self._int(cols), self._float(vals)]
+            return np.array([K_STATES, owner, x, n, self._int(refs), 0, 0, 0])
         if isinstance(term, HarmonicLoad):
             M = np.asarray(term.M, float)
             n = M.shape[1]
@@ -177,11 +180,14 @@ def _gen_from_wrench(w, R, out):
 
 
 @njit(cache=True)
-def _coo_mv(ib, fb, base, x, out, sign):
-    """out += sign * M x for the COO block described at ib[base:base+4]."""
-    r0, c0, v0, nnz = ib[base], ib[base + 1], ib[base + 2], ib[base + 3]
-    for k in range(nnz):
-        out[ib[r0 + k]] += sign * fb[v0 + k] * x[ib[c0 + k]]
+def _csr_mv(ib, fb, p, c, v, nrow, z, out, sign):
+    """out[r] = sign * (M z)[r] for the CSR matrix with indptr at ib[p:], columns at ib[c:]
+    and values at fb[v:]: one accumulation per row."""
+    for r in range(nrow):
+        s = 0.0
+        for k in range(ib[p + r], ib[p + r + 1]):
+            s += fb[v + k] * z[ib[c + k]]
+        out[r] = sign * s
 
 
 @njit(cache=True)
@@ -278,20 +284,17 @@ def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, e
                 forces[frow + i] += g[i]
                 forces[frow + 3 + i] += R[i, 0] * g[3] + R[i, 1] * g[4] + R[i, 2] * g[5]
         elif kind == K_STATES:
-            xo, n, coo = off, ib[b + 3], ib[b + 4]
-            x = fb[xo:xo + n]
-            if started:  # x_{n+1} = Phi x_n + Ga u_n + Gb u_{n+1}
+            xo, n, rf = off, ib[b + 3], ib[b + 4]
+            z = fb[xo:xo + n + 12]
+            if started:  # x_{n+1} = [Phi Ga Gb] [x_n; u_n; u_n+1]
+                for i in range(6):
+                    z[n + i] = fb[fu0 + i]
+                    z[n + 6 + i] = u1[i]
                 xn = fb[wk + 64:wk + 64 + n]
+                _csr_mv(ib, fb, ib[rf], ib[rf + 1], ib[rf + 2], n, z, xn, 1.0)
                 for i in range(n):
-                    xn[i] = 0.0
-                _coo_mv(ib, fb, coo, x, xn, 1.0)
-                _coo_mv(ib, fb, coo + 4, fb[fu0:fu0 + 6], xn, 1.0)
-                _coo_mv(ib, fb, coo + 8, u1, xn, 1.0)
-                for i in range(n):
-                    x[i] = xn[i]
-            for i in range(6):
-                w[i] = 0.0
-            _coo_mv(ib, fb, coo + 12, x, w, -1.0)
+                    z[i] = xn[i]
+            _csr_mv(ib, fb, ib[rf + 3], ib[rf + 4], ib[rf + 5], 6, z, w, -1.0)
             _gen_from_wrench(w, R, qf)
             for i in range(6):
                 forces[frow + i] += w[i]

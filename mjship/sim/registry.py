@@ -9,6 +9,7 @@ Lookup order for a scenario's ``name = "X"``:
 """
 from __future__ import annotations
 
+import functools
 import importlib
 import importlib.metadata as md
 import pkgutil
@@ -20,11 +21,22 @@ from mjship.errors import InputError
 GROUP = "mjship.plugins"
 
 
+def _entry_points():
+    """The ``mjship.plugins`` entry points by name (read once per lookup function: scanning
+    every installed distribution costs about 10 ms a call)."""
+    return _read_entry_points(md.entry_points)
+
+
+@functools.lru_cache(maxsize=2)
+def _read_entry_points(lookup):
+    return {ep.name: ep for ep in lookup(group=GROUP)}
+
+
 def available():
     """Names of the shipped and registered plugins (sorted)."""
     import mjship.plugins as pkg
     names = {i.name for i in pkgutil.iter_modules(pkg.__path__) if not i.name.startswith("_")}
-    names |= {ep.name for ep in md.entry_points(group=GROUP)}
+    names |= set(_entry_points())
     return sorted(names)
 
 
@@ -66,9 +78,8 @@ def find(name, file=None, field="plugins.name"):
         except (ImportError, AttributeError) as exc:
             raise InputError(f"cannot load plugin: {exc}", file=file, field=field,
                              value=name) from None
-    for ep in md.entry_points(group=GROUP):
-        if ep.name == name:
-            return ep.load()
+    if name in _entry_points():
+        return _entry_points()[name].load()
     try:
         module = importlib.import_module(f"mjship.plugins.{name}")
     except ModuleNotFoundError as exc:

@@ -1,0 +1,228 @@
+"""Batched runs: N hulls (ensemble members) stepped in one MuJoCo model by one compiled kernel.
+
+Each member is a scenario of its own (its sea, heading, loading, plugins' parameters); all share
+the time step, duration and record interval. The members' hulls are free bodies of one MuJoCo
+model (they do not interact: no contacts), and every member's plugins, declared as compiled terms
+(:meth:`mjship.sim.plugin.Plugin.compiled_terms`), are evaluated for all members in one pass of
+:func:`mjship.sim.fast.step_kernel`. Every member gets its own record and its own end event: a
+member that capsizes is held still and the others go on.
+
+A member runs exactly the arithmetic of a single compiled run of its scenario, so batched and
+single records agree to round-off (tests/test_batch.py).
+"""
+from __future__ import annotations
+
+import time as _time
+
+import mujoco
+import numpy as np
+
+from mjship.errors import InputError
+from mjship.sim import fast
+from mjship.sim.builder import add_hull, empty_spec
+from mjship.sim.plugin import Plugin
+from mjship.sim.recorder import Recorder
+from mjship.sim.simulation import Simulation, hull_state
+
+
+class BatchSimulation:
+    """N members run together.
+
+    Parameters
+    ----------
+    scenarios : sequence of mjship.sim.scenario.Scenario
+        One per member (same ``dt``, ``duration``, ``record_dt``).
+    ships : sequence of mjship.ship.Ship or a Ship, optional
+        The members' ships (one shared ship saves reading the file N times); default: each
+        scenario's ship file.
+    """
+
+    def __init__(self, scenarios, ships=None):
+        scenarios = list(scenarios)
+        if not scenarios:
+            raise InputError("a batch needs at least one member", field="members", value=0)
+        if ships is None or not isinstance(ships, (list, tuple)):
+            ships = [ships] * len(scenarios)
+        s0 = scenarios[0]
+        for i, sc in enumerate(scenarios):
+            for key in ("dt", "duration", "record_dt"):
+                if getattr(sc, key) != getattr(s0, key):
+                    raise InputError(f"members must share {key} ({getattr(s0, key)})",
+                                     file=sc.file, field=key, value=getattr(sc, key))
+        self.members = [Simulation(sc, ship, compiled=False) for sc, ship in zip(scenarios,
+                                                                                   ships)]
+        self.dt, self.duration, self.record_dt = s0.dt, s0.duration, s0.record_dt
+        self.n = len(self.members)
+        self._check_compilable()
+        self._build_model()
+        self._pack()
+        self.events = np.zeros(self.n, np.int64)
+        self.wall_time = 0.0
+
+    def _check_compilable(self):
+        self._terms = []
+        for k, sim in enumerate(self.members):
+            if not sim._lone:
+                raise InputError("batched members need lone hulls (no plugin adds MuJoCo bodies)",
+                                 file=sim.scenario.file, field="plugins")
+            terms = []
+            for i, p in enumerate(sim.plugins):
+                if p.force_free:
+                    continue
+                t = p.compiled_terms()
+                if t is None:
+                    raise InputError(f"plugin {sim.plugin_names[i]!r} has no compiled form; "
+                                     "a batch needs every plugin compiled (run it alone)",
+                                     file=sim.scenario.file, field=f"plugins[{i}].name",
+                                     value=sim.plugin_names[i])
+                terms += [(i, term) for term in t]
+            self._terms.append(terms)
+
+    def _build_model(self):
+        sim0 = self.members[0]
+        spec = empty_spec(sim0.ship, self.dt)
+        for k, sim in enumerate(self.members):
+            add_hull(spec, sim.ship, sim.scenario.initial, name=f"m{k}/hull", mesh=False)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self.body = [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, f"m{k}/hull")
+                     for k in range(self.n)]
+        jnt = [self.model.body_jntadr[b] for b in self.body]
+        self.qadr = [int(self.model.jnt_qposadr[j]) for j in jnt]
+        self.dadr = [int(self.model.jnt_dofadr[j]) for j in jnt]
+        for k, sim in enumerate(self.members):
+            self.data.qvel[self.dadr[k]:self.dadr[k] + 6] = sim.scenario.velocity
+
+    def _pack(self):
+        prog = fast.Program(max(len(s.plugins) for s in self.members), self.dt)
+        for k, (sim, terms) in enumerate(zip(self.members, self._terms)):
+            lim = sim._limits
+            Mb = np.zeros((6, 6))
+            Mb[:3, :3] = sim.ship.mass * np.eye(3)
+            Mb[3:, 3:] = sim.ship.inertia
+            prog.add_member(terms, sim.eq, [lim[0], lim[1], lim[2], sim.eq[2] - sim.ship.depth],
+                            sim.A_inf, Mb, self.qadr[k], self.dadr[k], self.body[k])
+        self._fb, self._ib, self._heads = prog.finish()
+        for k, sim in enumerate(self.members):
+            for owner, off, n in prog.state_views[k]:
+                self._fb[off:off + n] = sim.states[owner]
+                sim.states[owner] = self._fb[off:off + n]
+            f0 = self._heads[k, fast.H_FORCE]
+            sim._ff = self._fb[f0:f0 + 6 * prog.n_plugins].reshape(-1, 6)
+            sim._compiled_rows = sorted({i for i, _ in self._terms[k]})
+
+    def _state(self, k, t):
+        d, sim = self.data, self.members[k]
+        qa, da = self.qadr[k], self.dadr[k]
+        acc = self._fb[self._heads[k, fast.H_FACC]:][:6].copy()
+        return hull_state(t, d.qpos[qa:qa + 7], d.qvel[da:da + 6], d.xmat[self.body[k]],
+                          sim.eq, acc, sim.U)
+
+    def _record(self, k, rec, t):
+        sim = self.members[k]
+        for i in sim._compiled_rows:
+            sim._forces[i] = sim._ff[i]
+        outs, st = {}, None
+        for i, (name, p) in enumerate(zip(sim.plugin_names, sim.plugins)):
+            if type(p).outputs is Plugin.outputs:
+                continue
+            if i in sim._compiled_rows:
+                st = st or self._state(k, t)
+                p.force(t, st, sim.states[i])
+            for key, val in p.outputs().items():
+                outs[f"{name}_{key}"] = val
+        qa, da = self.qadr[k], self.dadr[k]
+        rec.record(t, self.data.qpos[qa:qa + 7], self.data.qvel[da:da + 6], sim._forces, outs)
+
+    def run(self, progress=False):
+        """Run every member to the duration (or its event). Returns the list of records."""
+        n_steps = int(round(self.duration / self.dt))
+        every = max(1, int(round(self.record_dt / self.dt)))
+        recs = []
+        for sim in self.members:
+            units = {f"{name}_{k}": u for name, p in zip(sim.plugin_names, sim.plugins)
+                     for k, u in p.output_units.items()}
+            recs.append(Recorder(n_steps // every + 2, sim.plugin_names, units))
+        bar = None
+        if progress:
+            from tqdm import tqdm
+            bar = tqdm(total=n_steps, unit="step", desc=f"simulate x{self.n}", leave=False)
+        m, d = self.model, self.data
+        args = (d.qpos, d.qvel, d.xmat, d.qfrc_passive, d.qfrc_bias, d.qfrc_applied,
+                np.zeros((self.n, 6)), self._fb, self._ib, self._heads)
+        steppers = fast.mujoco_steppers()
+        t0 = _time.perf_counter()
+        k, t, resume, seen, done = 0, 0.0, False, np.zeros(self.n, bool), 0
+        try:
+            while True:
+                if steppers is not None:
+                    k, t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
+                                             resume, t, self.dt, k, n_steps, every, *args,
+                                             self.events)
+                else:
+                    k, t, new = _advance_python(m, d, resume, t, self.dt, k, n_steps, every,
+                                                args, self.events)
+                resume = True
+                ended = (self.events != 0) & ~seen
+                for j in np.flatnonzero(ended):
+                    sim = self.members[j]
+                    code = int(self.events[j])
+                    sim.event, sim.event_message = fast.EVENTS[code], fast.EVENT_TEXT[code]
+                    sim.event_time = t
+                    if sim.event != "diverged":
+                        self._record(j, recs[j], t)
+                seen |= ended
+                if k % every == 0 or k >= n_steps:
+                    for j in np.flatnonzero(~seen):
+                        self._record(j, recs[j], t)
+                if seen.all() or k >= n_steps:
+                    break
+                if bar is not None and k - done >= 500:
+                    bar.update(k - done)
+                    done = k
+        finally:
+            self.wall_time = _time.perf_counter() - t0
+            if bar is not None:
+                bar.close()
+        out = []
+        for sim, rec in zip(self.members, recs):
+            sim.t = t if sim.event_time is None else sim.event_time
+            sim.wall_time = self.wall_time
+            out.append(sim._dataset(rec))
+        return out
+
+
+def _advance_python(m, d, resume, t, dt, k, k_end, every, args, events):
+    """:func:`mjship.sim.fast.advance` through the Python bindings (no MuJoCo library found)."""
+    while True:
+        if resume:
+            mujoco.mj_step2(m, d)
+            t += dt
+            k += 1
+        resume = True
+        mujoco.mj_step1(m, d)
+        before = int(np.count_nonzero(events))
+        fast.step_kernel(t, dt, *args, events)
+        if int(np.count_nonzero(events)) > before:
+            return k, t, True
+        if k >= k_end or k % every == 0:
+            return k, t, False
+
+
+def simulate_batch(scenarios, ships=None, progress=False):
+    """Run scenarios as one batch; returns (records, batch). See :class:`BatchSimulation`."""
+    batch = BatchSimulation(scenarios, ships)
+    return batch.run(progress=progress), batch
+
+
+def seed_members(scenario, n):
+    """``n`` copies of an irregular-sea scenario with wave seeds ``seed, seed + 1, ...``
+    (the ensemble of one sea state); titles and labels name the member."""
+    waves = scenario.waves or {}
+    if "seed" not in waves:
+        raise InputError("members differ by their wave seed: the scenario needs an irregular "
+                         "sea with a seed", file=scenario.file, field="waves.seed")
+    seed = int(waves["seed"])
+    return [scenario.replace(waves=dict(waves, seed=seed + i),
+                             title=f"{scenario.title} (member {i}, seed {seed + i})".strip())
+            for i in range(int(n))]
