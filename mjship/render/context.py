@@ -37,16 +37,20 @@ class _Offscreen:
     """An offscreen framebuffer with its scene, camera and the model's GPU resources.
 
     The model's offscreen buffer settings (``vis.global_.offwidth/offheight``,
-    ``vis.quality.offsamples``) are set to ``width`` x ``height`` and ``samples``: the model is
-    the visual one of :func:`mjship.render.visual.build_visual_model`, drawn only here.
+    ``vis.quality.offsamples``) are set to ``width`` x ``height`` (or ``buffer``) and
+    ``samples``: the model is the visual one of :func:`mjship.render.visual.build_visual_model`,
+    drawn only here.
     """
 
-    def __init__(self, model, width, height, max_extra_geoms=0, samples=0):
+    def __init__(self, model, width, height, max_extra_geoms=0, samples=0, buffer=None):
         # The framebuffer is the frame's size (the builder's 1920x1080 costs clearing and
         # resolving pixels that are never read) and by default not multisampled: on llvmpipe 4x
         # MSAA triples the rasterising + readback time (~12 -> ~43 ms CPU a 640x480 frame).
-        model.vis.global_.offwidth = int(width)
-        model.vis.global_.offheight = int(height)
+        # ``buffer`` (width, height), at least the frame's, is for comparisons (benchmarks).
+        bw, bh = (width, height) if buffer is None else (max(buffer[0], width),
+                                                          max(buffer[1], height))
+        model.vis.global_.offwidth = int(bw)
+        model.vis.global_.offheight = int(bh)
         model.vis.quality.offsamples = int(samples)
         self.gl = _gl_context_class()(width, height)
         self.gl.make_current()

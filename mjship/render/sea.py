@@ -115,7 +115,9 @@ class SeaSurface:
         c = np.asarray(sea.amplitude, float) * np.exp(
             1j * (np.asarray(sea.phase, float) - np.asarray(sea.encounter_omega, float) * t
                   + self._kx * cx + self._ky * cy))
-        eta = ((self._ey * c) @ self._ex.T).real * float(sea.ramp_factor(t))
+        # einsum's own loop, not BLAS: a multithreaded OpenBLAS product while llvmpipe's threads
+        # rasterise spins for ~10 ms instead of ~0.5 ms (and can hang across a fork)
+        eta = np.einsum("yj,xj->yx", self._ey * c, self._ex).real * float(sea.ramp_factor(t))
         return eta.ravel()
 
     def hfield_data(self, cx, cy, t):

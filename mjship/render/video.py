@@ -315,6 +315,11 @@ def _partial_path(out_path):
 class _BackgroundWriter:
     """Feeds frames to an imageio writer from a thread, a few frames behind the renderer.
 
+    The first frame is written in the caller's thread, before the thread starts: imageio-ffmpeg
+    starts its ffmpeg process on the first frame, and a fork from the writer thread while the
+    renderer's thread is inside a multithreaded OpenBLAS product (the sea heights) can hang
+    it (OpenBLAS's fork handler stops its thread pool under the running product).
+
     Parameters
     ----------
     writer : imageio writer
@@ -329,7 +334,6 @@ class _BackgroundWriter:
         self.error = None
         self._stop = threading.Event()
         self.thread = threading.Thread(target=self._run, name="mjship-video-writer", daemon=True)
-        self.thread.start()
 
     def _run(self):
         while True:
@@ -346,10 +350,16 @@ class _BackgroundWriter:
         """Queue a frame (waits while the queue is full); raises the writer's error, if any."""
         if self.error is not None:
             raise self.error
+        if not self.thread.is_alive() and self.thread.ident is None:
+            self.writer.append_data(frame)     # the first frame: starts ffmpeg in this thread
+            self.thread.start()
+            return
         self.queue.put(frame)
 
     def finish(self):
         """Write the queued frames and stop the thread; raises the writer's error, if any."""
+        if self.thread.ident is None:       # no frame at all
+            return
         self.queue.put(None)
         self.thread.join()
         if self.error is not None:
@@ -358,6 +368,8 @@ class _BackgroundWriter:
     def abort(self):
         """Drop the queued frames and stop the thread (after an error elsewhere)."""
         self._stop.set()
+        if self.thread.ident is None:
+            return
         while True:
             try:
                 self.queue.get_nowait()
