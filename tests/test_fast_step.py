@@ -102,3 +102,20 @@ def test_batch_refuses_what_it_cannot_step():
         BatchSimulation([fk])
     with pytest.raises(InputError, match="seed"):
         seed_members(fk, 2)
+
+
+def test_batch_records_written_by_the_kernel_equal_single_runs():
+    """Plugins without outputs: the kernel writes every member's record itself."""
+    base = (f'ship = "{BOX.as_posix()}"\nduration = 30.0\ndt = 0.02\nrecord_dt = 0.1\n'
+            '[[plugins]]\nname = "linear_hydrostatics"\n'
+            '[[plugins]]\nname = "damping"\ncritical_fraction = [0, 0, 0.1, 0.05, 0.1, 0]\n'
+            'quadratic = [0, 0, 0, 1e8, 0, 0]\n')
+    members = [Scenario.from_toml_text(base + f"[initial]\nheel_deg = {h}\n") for h in (3, 8, 15)]
+    recs, _ = simulate_batch(members)
+    for sc, rec in zip(members, recs):
+        single = Simulation(sc, compiled=True).run()
+        python = Simulation(sc, compiled=False).run()
+        assert rec.sizes["time"] == 301
+        np.testing.assert_array_equal(single.position.values, rec.position.values)
+        np.testing.assert_array_equal(single.force.values, rec.force.values)
+        _assert_same(python, rec)

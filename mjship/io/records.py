@@ -92,30 +92,34 @@ def make_record(time, qpos, qvel, force, plugin_names, outputs=None, units=None,
     disp = pos.copy()
     disp[:, 2] -= z_equilibrium
     disp[:, 4] -= trim
-    ds = xr.Dataset(
-        {
-            "position": (("time", "dof"), pos, {"units": "m (translations), rad (rotations)",
-                                                 "long_name": "position of G and Euler angles"}),
-            "displacement": (("time", "dof"), disp,
-                             {"units": "m (translations), rad (rotations)",
-                              "long_name": "position relative to the calm-water equilibrium"}),
-            "velocity": (("time", "dof"), np.array(qvel[:n, :6]),
-                         {"units": "m/s (translations), rad/s (rotations)",
-                          "long_name": "earth-frame velocity of G, body-frame angular velocity"}),
-            "quaternion": (("time", "quat"), np.array(qpos[:, 3:7]),
-                           {"units": "1", "long_name": "body-to-earth rotation"}),
-            "force": (("time", "plugin", "dof"), np.array(force),
-                      {"units": "N (forces), N m (moments)",
-                       "long_name": "plugin force (earth frame) and moment about G (earth frame)"}),
-        },
-        coords={"time": ("time", np.array(time), {"units": "s"}), "dof": list(DOF_NAMES),
-                "plugin": list(plugin_names), "quat": ["w", "x", "y", "z"]},
-    )
     units = units or {}
+    variables = {
+        "position": (("time", "dof"), pos, {"units": "m (translations), rad (rotations)",
+                                             "long_name": "position of G and Euler angles"}),
+        "displacement": (("time", "dof"), disp,
+                         {"units": "m (translations), rad (rotations)",
+                          "long_name": "position relative to the calm-water equilibrium"}),
+        "velocity": (("time", "dof"), np.array(qvel[:n, :6]),
+                     {"units": "m/s (translations), rad/s (rotations)",
+                      "long_name": "earth-frame velocity of G, body-frame angular velocity"}),
+        "quaternion": (("time", "quat"), np.array(qpos[:, 3:7]),
+                       {"units": "1", "long_name": "body-to-earth rotation"}),
+        "force": (("time", "plugin", "dof"), np.array(force),
+                  {"units": "N (forces), N m (moments)",
+                   "long_name": "plugin force (earth frame) and moment about G (earth frame)"}),
+    }
+    # one constructor call: each later assignment would be an xarray merge (ms apiece)
     for key, arr in (outputs or {}).items():
-        ds[f"out_{key}"] = ("time", np.array(arr), {"units": units.get(key, "unknown")})
+        variables[f"out_{key}"] = ("time", np.array(arr), {"units": units.get(key, "unknown")})
+    coords = {"time": ("time", np.array(time), {"units": "s"}), "dof": list(DOF_NAMES),
+              "plugin": list(plugin_names), "quat": ["w", "x", "y", "z"]}
     if sea is not None:
-        ds = ds.merge(sea.to_dataset())
+        sd = sea.to_dataset()
+        variables.update({k: v.variable for k, v in sd.data_vars.items()})
+        coords.update({k: v.variable for k, v in sd.coords.items()})
+    ds = xr.Dataset(variables, coords=coords)
+    if sea is not None:
+        ds.attrs.update(sd.attrs)
     ds.attrs.update({"conventions": CONVENTIONS, "g": conventions.G,
                      "z_equilibrium": z_equilibrium, "trim_equilibrium": trim})
     ds.attrs.update(attrs or {})

@@ -151,17 +151,22 @@ class BatchSimulation:
         args = (d.qpos, d.qvel, d.xmat, d.qfrc_passive, d.qfrc_bias, d.qfrc_applied,
                 np.zeros((self.n, 6)), self._fb, self._ib, self._heads)
         steppers = fast.mujoco_steppers()
+        inside, arrays = self._kernel_records(recs, n_steps // every + 2)
+        rec_n = arrays[-1]
         t0 = _time.perf_counter()
         k, t, resume, seen, done = 0, 0.0, False, np.zeros(self.n, bool), 0
         try:
             while True:
+                rec_n[:] = [r.n for r in recs]
                 if steppers is not None:
                     k, t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
                                              resume, t, self.dt, k, n_steps, every, *args,
-                                             self.events)
+                                             self.events, inside, *arrays)
                 else:
                     k, t, new = _advance_python(m, d, resume, t, self.dt, k, n_steps, every,
                                                 args, self.events)
+                for r, n in zip(recs, rec_n):
+                    r.n = int(n)
                 resume = True
                 ended = (self.events != 0) & ~seen
                 for j in np.flatnonzero(ended):
@@ -190,6 +195,21 @@ class BatchSimulation:
             sim.wall_time = self.wall_time
             out.append(sim._dataset(rec))
         return out
+
+
+    def _kernel_records(self, recs, n_max):
+        """Whether the kernel writes the records itself (no plugin has outputs and all members
+        have the same plugin count), and the (member, instant, ...) arrays the recorders view."""
+        n_plug = {len(s.plugins) for s in self.members}
+        inside = len(n_plug) == 1 and all(type(p).outputs is Plugin.outputs
+                                          for s in self.members for p in s.plugins)
+        n_plug = max(n_plug)
+        T, Q = np.empty((self.n, n_max)), np.empty((self.n, n_max, 7))
+        V, F = np.empty((self.n, n_max, 6)), np.empty((self.n, n_max, n_plug, 6))
+        if inside:
+            for j, r in enumerate(recs):
+                r.time, r.qpos, r.qvel, r.force = T[j], Q[j], V[j], F[j]
+        return inside, (T, Q, V, F, np.zeros(self.n, np.int64))
 
 
 def _advance_python(m, d, resume, t, dt, k, k_end, every, args, events):

@@ -179,7 +179,7 @@ def _gen_from_wrench(w, R, out):
         out[3 + i] += R[0, i] * w[3] + R[1, i] * w[4] + R[2, i] * w[5]
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"contract", "reassoc"})
 def _csr_mv(ib, fb, p, c, v, nrow, z, out, sign):
     """out[r] = sign * (M z)[r] for the CSR matrix with indptr at ib[p:], columns at ib[c:]
     and values at fb[v:]: one accumulation per row."""
@@ -190,7 +190,7 @@ def _csr_mv(ib, fb, p, c, v, nrow, z, out, sign):
         out[r] = sign * s
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"contract"})
 def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib,
             head, events):
     """One hull's step (see :func:`step_kernel`)."""
@@ -417,11 +417,17 @@ _STEPPERS = None
 
 @njit(cache=True)
 def advance(step1, step2, maddr, daddr, resume, t, dt, k, k_end, every, qpos, qvel, xmat,
-            qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib, heads, events):
-    """Step until the caller has something to do: a record instant (k % every == 0), the last
-    step (k == k_end) or a member's new event. With ``resume`` it first finishes the pending
-    step (``mj_step2``, t += dt, k += 1). Returns (k, t, new_event): the state is then after
-    ``mj_step1`` and the kernel at step k, before its ``mj_step2``."""
+            qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib, heads, events, record, rec_t,
+            rec_q, rec_v, rec_f, rec_n):
+    """Step until the caller has something to do: the last step (k == k_end), a member's new
+    event, or, unless ``record`` (then the kernel writes the record itself), a record instant
+    (k % every == 0). With ``resume`` it first finishes the pending step (``mj_step2``,
+    t += dt, k += 1). Returns (k, t, new_event): the state is then after ``mj_step1`` and the
+    kernel at step k, before its ``mj_step2``.
+
+    The record arrays (member, instant, ...) take time, qpos (7), qvel (6) and the plugins'
+    wrenches of every member that has not ended; ``rec_n`` counts each member's instants.
+    """
     while True:
         if resume:
             step2(maddr, daddr)
@@ -437,7 +443,23 @@ def advance(step1, step2, maddr, daddr, resume, t, dt, k, k_end, every, qpos, qv
         after = 0
         for m in range(events.size):
             after += events[m] != 0
-        if after > before:
-            return k, t, True
-        if k >= k_end or k % every == 0:
-            return k, t, False
+        if after > before or k >= k_end:
+            return k, t, after > before
+        if k % every == 0:
+            if not record:
+                return k, t, False
+            for m in range(events.size):
+                if events[m] != 0 or rec_n[m] >= rec_t.shape[1]:
+                    continue
+                i = rec_n[m]
+                h = heads[m]
+                rec_t[m, i] = t
+                for j in range(7):
+                    rec_q[m, i, j] = qpos[h[H_QPOS] + j]
+                for j in range(6):
+                    rec_v[m, i, j] = qvel[h[H_QVEL] + j]
+                f = h[H_FORCE]
+                for p in range(rec_f.shape[2]):
+                    for j in range(6):
+                        rec_f[m, i, p, j] = fb[f + 6 * p + j]
+                rec_n[m] = i + 1

@@ -375,11 +375,17 @@ class Simulation:
         args = (d.qpos, d.qvel, d.xmat, d.qfrc_passive, d.qfrc_bias, d.qfrc_applied,
                 np.zeros((1, 6)), self._fb, self._ib, self._heads)
         events = np.zeros(1, np.int64)
+        # plugins without outputs: the kernel writes the record itself, Python only at the end
+        inside = all(type(p).outputs is Plugin.outputs for p in self.plugins)
+        rec_n = np.zeros(1, np.int64)
+        arrays = (rec.time[None], rec.qpos[None], rec.qvel[None], rec.force[None], rec_n)
         k, resume, done = 0, False, 0
         while True:
+            rec_n[0] = rec.n
             k, self.t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
                                           resume, self.t, self.dt, k, n_steps, every, *args,
-                                          events)
+                                          events, inside, *arrays)
+            rec.n = int(rec_n[0])
             resume = True
             if new:
                 code = int(events[0])
