@@ -12,6 +12,7 @@ import time as _time
 
 import mujoco
 import numpy as np
+from scipy.linalg.lapack import dgesv as _gesv
 
 from mjship.errors import InputError
 from mjship.sim import registry
@@ -227,7 +228,8 @@ class Simulation:
             else:
                 mujoco.mj_fullM(m, d, self._M)
                 self._M[:6, :6] += A
-                qacc6 = np.linalg.solve(self._M, rhs)[:6]
+                # LAPACK's gesv, as np.linalg.solve, without its per-call checks (nv is small)
+                qacc6 = _gesv(self._M, rhs, overwrite_a=1, overwrite_b=0)[2][:6]
             d.qfrc_applied[:6] = qf - A @ qacc6
         else:
             d.qfrc_applied[:6] = qf
