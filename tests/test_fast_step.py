@@ -119,3 +119,19 @@ def test_batch_records_written_by_the_kernel_equal_single_runs():
         np.testing.assert_array_equal(single.position.values, rec.position.values)
         np.testing.assert_array_equal(single.force.values, rec.force.values)
         _assert_same(python, rec)
+
+
+def test_simulate_members_cli_writes_one_record_per_member(tmp_path, capsys):
+    from mjship.cli import main
+    from mjship.io.records import load_record
+
+    text = Scenario.from_toml(DEFAULT).toml_text.replace("duration = 90.0", "duration = 3.0")
+    text = text.replace('"../', f'"{DEFAULT.parent.parent.as_posix()}/')
+    scen = tmp_path / "short.toml"
+    scen.write_text(text)
+    assert main(["simulate", str(scen), "--members", "2", "--out", str(tmp_path / "r.nc")]) == 0
+    assert "2 members" in capsys.readouterr().out
+    a, b = load_record(tmp_path / "r_m000.nc"), load_record(tmp_path / "r_m001.nc")
+    assert a.attrs["title"].endswith("seed 7)") and b.attrs["title"].endswith("seed 8)")
+    assert not np.allclose(a.wave_phase.values, b.wave_phase.values)
+    assert main(["simulate", str(scen), "--members", "0", "--out", str(tmp_path / "r.nc")]) == 2

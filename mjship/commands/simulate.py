@@ -1,4 +1,7 @@
-"""``mjship simulate [SCENARIO.toml] [--out run.nc] [--plots DIR] [--video run.mp4]``.
+"""``mjship simulate [SCENARIO.toml] [--out run.nc] [--plots DIR] [--video run.mp4] [--members N]``.
+
+``--members N`` runs N members of the scenario's sea state (wave seeds seed, seed + 1, ...) as
+one batch (:mod:`mjship.sim.batch`), writing ``<out>_m000.nc`` ... and a summary of their events.
 
 Without a scenario it runs the built-in default (assets/scenarios/default.toml: a Wigley hull
 in irregular bow seas) and writes the
@@ -26,7 +29,37 @@ def add_parser(sub):
                    help="show progress bars (the video's is shown anyway on a terminal)")
     p.add_argument("--no-progress", action="store_true",
                    help="no progress bar for the video, even on a terminal")
+    p.add_argument("--members", type=int, default=None,
+                   help="run N members (wave seeds seed, seed+1, ...) as one batch")
+    p.add_argument("--python", action="store_true",
+                   help="use the Python step loop instead of the compiled step")
     p.set_defaults(func=run)
+
+
+def run_members(args, scenario, out):
+    """The ``--members`` batch: one record per member; returns the exit code."""
+    from mjship.errors import InputError
+    from mjship.io.records import check_writable, save_record
+    from mjship.sim.batch import seed_members, simulate_batch
+    from mjship.ship import Ship
+
+    if args.members < 1:
+        raise InputError("must be at least 1", field="--members", value=args.members)
+    paths = [out.with_name(f"{out.stem}_m{i:03d}{out.suffix}") for i in range(args.members)]
+    check_writable(paths[0], "records")
+    members = seed_members(scenario, args.members)
+    recs, batch = simulate_batch(members, Ship.from_toml(scenario.ship_path),
+                                 progress=args.progress)
+    events = {}
+    for path, ds in zip(paths, recs):
+        save_record(ds, path)
+        events[ds.attrs["event"]] = events.get(ds.attrs["event"], 0) + 1
+    hull_s = args.members * scenario.duration / max(batch.wall_time, 1e-9)
+    print(f"{scenario.title or 'scenario'}: {args.members} members in {batch.wall_time:.2f} s "
+          f"({hull_s:.0f} hull-seconds per second); events: "
+          + ", ".join(f"{k} {v}" for k, v in sorted(events.items())))
+    print(f"records: {paths[0]} ... {paths[-1]}")
+    return 0 if "diverged" not in events else 3
 
 
 def run(args):
@@ -45,7 +78,9 @@ def run(args):
     out.parent.mkdir(parents=True, exist_ok=True)
 
     scenario = Scenario.from_toml(path)
-    sim = Simulation(scenario)
+    if args.members is not None:
+        return run_members(args, scenario, out)
+    sim = Simulation(scenario, compiled=False if args.python else None)
     try:
         ds = sim.run(progress=args.progress)
     except Exception:
