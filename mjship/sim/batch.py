@@ -8,7 +8,7 @@ model (they do not interact: no contacts), and every member's plugins, declared 
 member that capsizes is held still and the others go on.
 
 A member runs exactly the arithmetic of a single compiled run of its scenario, so batched and
-single records agree to round-off (tests/test_batch.py).
+single records agree bit for bit (tests/test_fast_step.py).
 """
 from __future__ import annotations
 

@@ -35,6 +35,10 @@ Fast forms beside plain Python
 - ``linear_terms()`` -> :class:`LinearTerms`: a force exactly linear in the state is declared as
   data; the core sums all such plugins into one set of matrices and never calls their ``force``
   in the step loop (the default ``force`` evaluates the terms for other callers).
+- ``compiled_terms()`` -> a tuple of declared terms (:class:`LinearTerms`,
+  :class:`VelocityDamping`, :class:`LinearStates`, :class:`HarmonicLoad`) equal to the plugin's
+  load: the core packs them into one compiled kernel per step (:mod:`mjship.sim.fast`) for one
+  hull or a batch of members (:mod:`mjship.sim.batch`); plain Python plugins run beside it.
 - ``force_batch(t, states, X)``: the same load for N hulls at once (:class:`ShipStates`, arrays
   with a leading member axis). The default loops over ``force``; linear plugins get a vectorised
   default; a plugin may override it with a numpy or compiled evaluation.
