@@ -191,6 +191,24 @@ def _csr_mv(ib, fb, p, c, v, nrow, z, out, sign):
 
 
 @njit(cache=True, fastmath={"contract"})
+def _rotate_sum(c, s, cd, sd, xc, xs):
+    """Rotate the components' phasors by one step and sum their loads (6 channels)."""
+    w0 = w1 = w2 = w3 = w4 = w5 = 0.0
+    for j in range(c.size):
+        cj = c[j] * cd[j] - s[j] * sd[j]
+        sj = s[j] * cd[j] + c[j] * sd[j]
+        c[j], s[j] = cj, sj
+        k = 6 * j
+        w0 += cj * xc[k] + sj * xs[k]
+        w1 += cj * xc[k + 1] + sj * xs[k + 1]
+        w2 += cj * xc[k + 2] + sj * xs[k + 2]
+        w3 += cj * xc[k + 3] + sj * xs[k + 3]
+        w4 += cj * xc[k + 4] + sj * xs[k + 4]
+        w5 += cj * xc[k + 5] + sj * xs[k + 5]
+    return w0, w1, w2, w3, w4, w5
+
+
+@njit(cache=True, fastmath={"contract"})
 def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, ext, fb, ib,
             head, events):
     """One hull's step (see :func:`step_kernel`)."""
@@ -311,23 +329,23 @@ def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, e
             pc, ps, pcd, psd = ph + 3, ph + 3 + n, ph + 3 + 2 * n, ph + 3 + 3 * n
             rotate = (fb[ph + 2] != 0.0 and 0.0 < fb[ph + 1] < RESYNC
                       and abs(t - fb[ph] - dt) <= 1e-9 * max(1.0, abs(t)))
-            for j in range(n):
-                if rotate:  # cos/sin(theta + d) from cos/sin(theta): one rotation
-                    c0, s0 = fb[pc + j], fb[ps + j]
-                    c = c0 * fb[pcd + j] - s0 * fb[psd + j]
-                    s = s0 * fb[pcd + j] + c0 * fb[psd + j]
-                else:
+            if rotate:  # cos/sin(theta + d) from cos/sin(theta): one rotation each
+                w0, w1, w2, w3, w4, w5 = _rotate_sum(fb[pc:pc + n], fb[ps:ps + n],
+                                                     fb[pcd:pcd + n], fb[psd:psd + n],
+                                                     fb[xx:xx + 6 * n], fb[xx + 6 * n:xx + 12 * n])
+            else:
+                for j in range(n):
                     th = (x0 * fb[off + j] + y0 * fb[off + n + j] + fb[off + 2 * n + j]
                           + t * fb[off + 3 * n + j])
                     c, s = math.cos(th), math.sin(th)
-                fb[pc + j], fb[ps + j] = c, s
-                jc, js = xx + 6 * j, xx + 6 * (n + j)
-                w0 += c * fb[jc] + s * fb[js]
-                w1 += c * fb[jc + 1] + s * fb[js + 1]
-                w2 += c * fb[jc + 2] + s * fb[js + 2]
-                w3 += c * fb[jc + 3] + s * fb[js + 3]
-                w4 += c * fb[jc + 4] + s * fb[js + 4]
-                w5 += c * fb[jc + 5] + s * fb[js + 5]
+                    fb[pc + j], fb[ps + j] = c, s
+                    jc, js = xx + 6 * j, xx + 6 * (n + j)
+                    w0 += c * fb[jc] + s * fb[js]
+                    w1 += c * fb[jc + 1] + s * fb[js + 1]
+                    w2 += c * fb[jc + 2] + s * fb[js + 2]
+                    w3 += c * fb[jc + 3] + s * fb[js + 3]
+                    w4 += c * fb[jc + 4] + s * fb[js + 4]
+                    w5 += c * fb[jc + 5] + s * fb[js + 5]
             fb[ph] = t
             fb[ph + 1] = fb[ph + 1] + 1.0 if rotate else 1.0
             w[0], w[1], w[2], w[3], w[4], w[5] = r * w0, r * w1, r * w2, r * w3, r * w4, r * w5
