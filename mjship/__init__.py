@@ -4,7 +4,8 @@ flooding). See README.md, docs/plugins.md and mjship/conventions.py.
 The public API (imported on first use, so ``import mjship`` stays light):
 
 - :class:`Ship` (ship files), :class:`Scenario` (scenario files), :func:`simulate` and
-  :class:`Simulation` (the MuJoCo run);
+  :class:`Simulation` (the MuJoCo run), :func:`simulate_batch`, :class:`BatchSimulation` and
+  :func:`seed_members` (N members in one model);
 - the plugin interface: :class:`Plugin`, :class:`Parameter`, :class:`Params`, :class:`ShipState`,
   :class:`ShipStates`, :class:`LinearTerms`, :class:`SetupContext`, :class:`SpecContext`;
 - files: :func:`load_record`, :func:`save_record`, :func:`load_hydrodb`, :func:`save_hydrodb`;
@@ -24,6 +25,8 @@ __version__ = "0.1.0"
 _API = {
     "Ship": "mjship.ship", "Scenario": "mjship.sim.scenario",
     "simulate": "mjship.sim.simulation", "Simulation": "mjship.sim.simulation",
+    "simulate_batch": "mjship.sim.batch", "BatchSimulation": "mjship.sim.batch",
+    "seed_members": "mjship.sim.batch",
     "Plugin": "mjship.sim.plugin", "Parameter": "mjship.sim.plugin",
     "ShipState": "mjship.sim.plugin",
     "ShipStates": "mjship.sim.plugin", "LinearTerms": "mjship.sim.plugin",
