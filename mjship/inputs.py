@@ -160,6 +160,34 @@ class TableReader:
             raise self.error(key, "must not be negative")
         return v
 
+    def integer(self, key, default=None, minimum=None, required=False):
+        """An integer (a float with an integral value, e.g. ``2.0``, is not accepted).
+
+        Parameters
+        ----------
+        key : str
+            The key.
+        default : int, optional
+            Value when absent; without it the key is required.
+        minimum : int, optional
+            Reject smaller values.
+        required : bool
+            Required even with a default.
+
+        Returns
+        -------
+        int
+        """
+        if key not in self.table:
+            return self._missing(key, default, required)
+        v = self.table[key]
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+            raise self.error(key, "must be an integer")
+        v = int(v)
+        if minimum is not None and v < minimum:
+            raise self.error(key, f"must be >= {minimum}")
+        return v
+
     def string(self, key, default=None, choices=None, required=False):
         """A string, optionally one of ``choices``.
 

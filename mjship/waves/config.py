@@ -15,7 +15,11 @@ irregular: ``spectrum`` ("jonswap" | "pm" | "bretschneider" | "ittc" | "table"),
 ``table_omega`` and ``table_s`` lists.
 record: ``file`` (CSV time, elevation; relative paths are taken relative to the scenario file),
 ``x``, ``y`` (where the record was measured, default 0), ``direction_deg``.
-Unknown keys raise InputError naming the key.
+Unknown keys raise InputError naming the key. Values are type-checked
+(:class:`mjship.inputs.TableReader`): numbers must be finite TOML numbers (not strings such as
+``"2"``, not booleans, not ``nan``), ``seed`` and ``n_components`` integers, the names strings;
+``depth`` is a positive number, ``inf`` or "inf". Errors name the file, the field
+(``waves.<key>``) and the value.
 """
 from __future__ import annotations
 
@@ -24,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from mjship.errors import InputError
+from mjship.inputs import TableReader
 from mjship.waves.components import discretise
 from mjship.waves.record import read_record, record_components
 from mjship.waves.sea import Sea
@@ -42,20 +47,28 @@ KEYS = {
 }
 
 
-def _num(table, key, file, default=None, positive=False, required=False):
-    if key not in table:
-        if required:
-            raise InputError("missing", file=file, field=key, value=None)
-        return default
-    v = table[key]
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        raise InputError("must be a number", file=file, field=key, value=v)
-    if not np.isfinite(x) or (positive and not x > 0):
-        raise InputError("must be a positive number" if positive else "must be finite",
-                         file=file, field=key, value=v)
-    return x
+def _reader(table, file):
+    """A :class:`~mjship.inputs.TableReader` of the ``[waves]`` table (fields ``waves.<key>``)."""
+    return TableReader(table, None if file is None else str(file), prefix="waves")
+
+
+def _opt(r, key, **kw):
+    """A finite number from ``r`` (see :meth:`TableReader.number`), None when absent."""
+    return r.number(key, **kw) if r.has(key) else None
+
+
+def _depth(r):
+    """Water depth: a positive number, TOML ``inf``, or "inf" / "infinite" / "deep"."""
+    if not r.has("depth"):
+        return np.inf
+    v = r.table["depth"]
+    if isinstance(v, str):
+        if v.strip().lower() in ("inf", "infinite", "deep"):
+            return np.inf
+        raise r.error("depth", "water depth must be a positive number or 'inf'")
+    if isinstance(v, float) and v == np.inf:
+        return np.inf
+    return r.number("depth", positive=True)
 
 
 def sea_from_config(table, file=None):
@@ -106,116 +119,121 @@ def sea_from_config(table, file=None):
 
 def _build(kind, table, file):
     from mjship.conventions import G, RHO_SEA
-    common = dict(depth=table.get("depth", np.inf),
-                  rho=_num(table, "rho", file, RHO_SEA, positive=True),
-                  g=_num(table, "g", file, G, positive=True),
-                  ramp=_num(table, "ramp", file, 0.0),
-                  frame_speed=_num(table, "frame_speed", file, 0.0),
-                  stretching=str(table.get("stretching", "none")),
-                  precision=str(table.get("precision", "double")))
+    r = _reader(table, file)
+    common = dict(depth=_depth(r),
+                  rho=r.number("rho", RHO_SEA, positive=True),
+                  g=r.number("g", G, positive=True),
+                  ramp=r.number("ramp", 0.0),
+                  frame_speed=r.number("frame_speed", 0.0),
+                  stretching=r.string("stretching", "none"),
+                  precision=r.string("precision", "double"))
     if common["ramp"] < 0:
-        raise InputError("ramp duration must be >= 0", file=file, field="ramp",
-                         value=table["ramp"])
-    beta = np.deg2rad(_num(table, "direction_deg", file, 180.0))
+        raise r.error("ramp", "ramp duration must be >= 0")
+    beta = np.deg2rad(r.number("direction_deg", 180.0))
     info = {"type": kind, **{k: v for k, v in table.items() if k != "table_s"}}
     if kind == "regular":
-        return _regular(table, file, beta, common, info)
+        return _regular(r, file, beta, common, info)
     if kind == "record":
-        return _record(table, file, beta, common, info)
-    return _irregular(table, file, beta, common, info)
+        return _record(r, file, beta, common, info)
+    return _irregular(r, file, beta, common, info)
 
 
-def _regular(table, file, beta, common, info):
-    from mjship.waves.dispersion import check_depth, omega_from_k
+def _regular(r, file, beta, common, info):
+    from mjship.waves.dispersion import omega_from_k
+    table = r.table
     if ("amplitude" in table) == ("height" in table):
-        raise InputError("give exactly one of amplitude or height", file=file, field="amplitude",
+        raise InputError("give exactly one of amplitude or height", file=r.file,
+                         field=r.field("amplitude"),
                          value=table.get("amplitude", table.get("height")))
-    a = (_num(table, "amplitude", file, positive=True) if "amplitude" in table
-         else 0.5 * _num(table, "height", file, positive=True))
+    a = (r.number("amplitude", positive=True) if "amplitude" in table
+         else 0.5 * r.number("height", positive=True))
     given = [k for k in ("period", "omega", "wavelength") if k in table]
     if len(given) != 1:
-        raise InputError("give exactly one of period, omega, wavelength", file=file,
-                         field="period", value=given)
-    v = _num(table, given[0], file, positive=True)
+        raise InputError("give exactly one of period, omega, wavelength", file=r.file,
+                         field=r.field("period"), value=given)
+    v = r.number(given[0], positive=True)
     if given[0] == "period":
         omega = 2 * np.pi / v
     elif given[0] == "omega":
         omega = v
     else:
-        omega = float(omega_from_k(2 * np.pi / v, check_depth(common["depth"]), common["g"]))
-    phase = np.deg2rad(_num(table, "phase_deg", file, 0.0))
+        omega = float(omega_from_k(2 * np.pi / v, common["depth"], common["g"]))
+    phase = np.deg2rad(r.number("phase_deg", 0.0))
     return Sea([a], [omega], [beta], [phase], info=info, **common)
 
 
-def _record(table, file, beta, common, info):
-    if "file" not in table:
-        raise InputError("record waves need a CSV file", file=file, field="file", value=None)
-    path = Path(str(table["file"]))
+def _record(r, file, beta, common, info):
+    if not r.has("file"):
+        raise InputError("record waves need a CSV file", file=r.file, field=r.field("file"),
+                         value=None)
+    path = Path(r.string("file"))
     if not path.is_absolute() and file is not None:
         path = Path(file).parent / path
     t, eta = read_record(path)
     omega, amp, phase, mean = record_components(t, eta)
-    x0 = _num(table, "x", file, 0.0)
-    y0 = _num(table, "y", file, 0.0)
+    x0 = r.number("x", 0.0)
+    y0 = r.number("y", 0.0)
     sea = Sea(amp, omega, beta, phase, info={**info, "record_mean": mean}, **common)
     # shift the phases so that the record is reproduced at (x0, y0) rather than at the origin
     sea.phase = phase - sea.k * (x0 * np.cos(beta) + y0 * np.sin(beta))
     return sea
 
 
-def _irregular(table, file, beta, common, info):
-    name = str(table.get("spectrum", "jonswap")).lower()
+def _irregular(r, file, beta, common, info):
+    table = r.table
+    name = r.string("spectrum", "jonswap").lower()
     if name == "table":
-        spec = _table_spectrum(table, file)
+        spec = _table_spectrum(r, file)
     else:
         for key in ("table_file", "table_omega", "table_s"):
             if key in table:
-                raise InputError("only for spectrum = 'table'", file=file, field=key,
-                                 value=table[key])
-        spec = make_spectrum(name, hs=_num(table, "hs", file, positive=True),
-                             tp=_num(table, "tp", file, positive=True),
-                             tz=_num(table, "tz", file, positive=True),
-                             t1=_num(table, "t1", file, positive=True),
-                             gamma=_num(table, "gamma", file, 3.3, positive=True),
-                             sigma_a=_num(table, "sigma_a", file, 0.07, positive=True),
-                             sigma_b=_num(table, "sigma_b", file, 0.09, positive=True),
+                raise r.error(key, "only for spectrum = 'table'")
+        spec = make_spectrum(name, hs=_opt(r, "hs", positive=True),
+                             tp=_opt(r, "tp", positive=True),
+                             tz=_opt(r, "tz", positive=True),
+                             t1=_opt(r, "t1", positive=True),
+                             gamma=r.number("gamma", 3.3, positive=True),
+                             sigma_a=r.number("sigma_a", 0.07, positive=True),
+                             sigma_b=r.number("sigma_b", 0.09, positive=True),
                              g=common["g"])
-    seed = table.get("seed", 1)
-    try:
-        rng = np.random.default_rng(int(seed))
-    except (TypeError, ValueError):
-        raise InputError("seed must be an integer", file=file, field="seed", value=seed)
-    n = table.get("n_components", 200)
-    omega, amp = discretise(spec, n, str(table.get("discretisation", "equal_energy")), rng,
-                            _num(table, "omega_min", file, positive=True),
-                            _num(table, "omega_max", file, positive=True))
+    rng = np.random.default_rng(r.integer("seed", 1, minimum=0))
+    n = r.integer("n_components", 200, minimum=1)
+    omega, amp = discretise(spec, n, r.string("discretisation", "equal_energy"), rng,
+                            _opt(r, "omega_min", positive=True),
+                            _opt(r, "omega_max", positive=True))
     phase = rng.uniform(0.0, 2 * np.pi, omega.size)
-    kind = str(table.get("spreading", "none")).lower()
+    kind = r.string("spreading", "none").lower()
     if kind == "none":
         for key in ("spreading_s", "spreading_n"):
             if key in table:
-                raise InputError("given without spreading = 'cos2s' or 'cosn'", file=file,
-                                 field=key, value=table[key])
+                raise r.error(key, "given without spreading = 'cos2s' or 'cosn'")
         direction = np.full(omega.size, beta)
     else:
-        spr = Spreading(kind, s=table.get("spreading_s"), n=table.get("spreading_n"))
+        spr = Spreading(kind, s=_opt(r, "spreading_s"),
+                        n=_opt(r, "spreading_n"))
         direction = beta + spr.sample(rng, omega.size)
     info["spectrum_hs"] = spec.hs
     info["spectrum_tp"] = spec.tp
     return Sea(amp, omega, direction, phase, info=info, **common)
 
 
-def _table_spectrum(table, file):
-    if "table_file" in table:
-        path = Path(str(table["table_file"]))
+def _table_spectrum(r, file):
+    if r.has("table_file"):
+        path = Path(r.string("table_file"))
         if not path.is_absolute() and file is not None:
             path = Path(file).parent / path
         if not path.is_file():
-            raise InputError("spectrum table not found", file=file, field="table_file",
-                             value=str(path))
+            raise InputError("spectrum table not found", file=r.file,
+                             field=r.field("table_file"), value=str(path))
         data = np.loadtxt(path, delimiter=",", comments="#", ndmin=2)
         return TabulatedSpectrum(data[:, 0], data[:, 1], file=str(path))
-    if "table_omega" not in table or "table_s" not in table:
+    if not r.has("table_omega") or not r.has("table_s"):
         raise InputError("spectrum = 'table' needs table_file or table_omega + table_s",
-                         file=file, field="table_omega", value=None)
-    return TabulatedSpectrum(table["table_omega"], table["table_s"], file=file)
+                         file=r.file, field=r.field("table_omega"), value=None)
+    for key in ("table_omega", "table_s"):
+        v = r.table[key]
+        if (not isinstance(v, (list, tuple, np.ndarray)) or
+                any(isinstance(x, bool) or not isinstance(x, (int, float, np.number))
+                    for x in v)):
+            raise r.error(key, "must be a list of numbers")
+    return TabulatedSpectrum(r.table["table_omega"], r.table["table_s"], file=file)
