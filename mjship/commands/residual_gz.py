@@ -26,7 +26,7 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
-def curves_from_record(ds, times, heels_rad):
+def curves_from_record(ds, times, heels_rad, file=None):
     """Residual GZ curves at instants of a flooding record.
 
     Parameters
@@ -37,11 +37,19 @@ def curves_from_record(ds, times, heels_rad):
         Instants [s] within the record.
     heels_rad : ndarray
         Heels [rad], positive lifting port.
+    file : str, optional
+        The record's file, for error messages.
 
     Returns
     -------
     list of (float, ResidualGZ)
         Time and curve with the floodwater volumes of that instant frozen.
+
+    Raises
+    ------
+    InputError
+        For a record without flooding outputs (a run without the flooding plugin, or a ship
+        without compartments) or an instant outside the record.
     """
     from mjship.flooding.residual import residual_gz
     from mjship.ship import Ship
@@ -53,13 +61,16 @@ def curves_from_record(ds, times, heels_rad):
     names = [c.name for c in defn.compartments]
     keys = [f"out_flooding_{n}_volume" for n in names]
     missing = [k for k in keys if k not in ds]
-    if missing:
-        raise InputError("the record has no floodwater volumes (was the flooding plugin on?)",
-                         field="record", value=missing[0])
+    if not keys or missing:
+        why = ("its ship has no compartments" if not keys
+               else f"no variable {missing[0]}: was the flooding plugin on?")
+        raise InputError(f"the record has no flooding outputs ({why}); residual GZ curves "
+                         "need a run with the flooding plugin", file=file)
     out = []
     for t in times:
         if not ds.time.values[0] <= t <= ds.time.values[-1]:
-            raise InputError("instant outside the record", field="times", value=t)
+            raise InputError(f"instant outside the record ({ds.time.values[0]:g} to "
+                             f"{ds.time.values[-1]:g} s)", file=file, field="--times", value=t)
         vol = [float(ds[k].interp(time=t)) for k in keys]
         out.append((t, residual_gz(ship, defn, vol, heels_rad)))
     return out
@@ -77,7 +88,7 @@ def run(args):
                          value=args.heel) from None
     heels = np.radians(np.arange(a, b + 0.5 * c, c))
     ds = load_record(args.record)
-    res = curves_from_record(ds, args.times, heels)
+    res = curves_from_record(ds, args.times, heels, file=str(args.record))
     if args.json:
         print(json.dumps({f"{t:g}": {"heel_deg": np.degrees(r.heel).tolist(), "gz": r.gz.tolist(),
                                      "volumes": r.volumes.tolist()} for t, r in res}))

@@ -1,5 +1,5 @@
 """``mjship validate``: run the comparative physics checks and write a report."""
-from mjship.validate.registry import run_checks, write_report
+from mjship.validate.registry import fmt_number, run_checks, write_report
 
 
 def add_parser(sub):
@@ -26,7 +26,12 @@ def run(args):
     for spec, outs in results:
         for r in outs:
             n_fail += not r.passed
-            print(f"{'pass' if r.passed else 'FAIL'}  {spec.name}: {r.name}: deviation {r.deviation:.3g}"
-                  f" (tolerance {r.tolerance:.3g})")
+            line = f"{'pass' if r.passed else 'FAIL'}  {spec.name}: {r.name}: "
+            if fmt_number(r.deviation) == fmt_number(r.tolerance) == "-":   # e.g. it raised
+                line += r.summary
+            else:
+                line += (f"deviation {fmt_number(r.deviation)} "
+                         f"(tolerance {fmt_number(r.tolerance)})")
+            print(line)
     print(f"report: {path}")
     return 1 if n_fail else 0

@@ -9,10 +9,13 @@ plots into ``outdir`` and list them in ``plots``.
 from __future__ import annotations
 
 import importlib
+import math
 import pkgutil
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
+
+from mjship.errors import InputError
 
 _CHECKS: dict[str, "CheckSpec"] = {}
 
@@ -110,11 +113,18 @@ def run_checks(outdir, names=None, include_slow=True):
     -------
     list of (CheckSpec, list of CheckResult)
         In check-name order.
+
+    Raises
+    ------
+    InputError
+        For a name that no check's name contains (listing the closest or all names).
     """
+    checks = discover()
+    check_names(names, checks)
     outdir = Path(outdir)
     outdir.mkdir(parents=True, exist_ok=True)
     results = []
-    for name, spec in sorted(discover().items()):
+    for name, spec in sorted(checks.items()):
         if names and not any(n in name for n in names):
             continue
         if spec.slow and not include_slow and not names:
@@ -128,18 +138,62 @@ def run_checks(outdir, names=None, include_slow=True):
     return results
 
 
+def check_names(names, checks=None):
+    """Raise :class:`InputError` for a selection name that matches no check.
+
+    Parameters
+    ----------
+    names : list of str or None
+        Selection, as for :func:`run_checks` (substrings of check names).
+    checks : dict, optional
+        The registered checks (default: :func:`discover`).
+    """
+    import difflib
+
+    checks = discover() if checks is None else checks
+    for n in names or ():
+        if any(n in name for name in checks):
+            continue
+        close = difflib.get_close_matches(n, sorted(checks), n=5, cutoff=0.5)
+        hint = (f"closest: {', '.join(close)}" if close
+                else f"available: {', '.join(sorted(checks))}")
+        raise InputError(f"no validation check name contains it ({hint}; "
+                         f"`mjship validate --list` lists them all)", field="names", value=n)
+
+
+def fmt_number(x, spec=".3g"):
+    """``x`` formatted with ``spec``, or "-" where there is no figure (None or NaN)."""
+    if x is None:
+        return "-"
+    try:
+        if math.isnan(x):
+            return "-"
+    except TypeError:
+        return str(x)
+    return format(x, spec)
+
+
+def _cell(x):
+    """Text of a Markdown table cell: pipes escaped, line breaks and NaN not left in."""
+    if isinstance(x, float):
+        return fmt_number(x, ".4g")
+    return " ".join(str(x).split()).replace("|", "\\|")
+
+
 def _table_lines(table):
     keys = list(table[0])
-    lines = ["", "| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+    lines = ["", "| " + " | ".join(_cell(k) for k in keys) + " |", "|" + "---|" * len(keys)]
     for row in table:
-        lines.append("| " + " | ".join(
-            f"{row[k]:.4g}" if isinstance(row[k], float) else str(row[k]) for k in keys) + " |")
+        lines.append("| " + " | ".join(_cell(row.get(k, "")) for k in keys) + " |")
     lines.append("")
     return lines
 
 
 def write_report(results, outdir):
     """Write ``report.md``: a summary table, then per check its reference, results and plots.
+
+    Table cells have their pipes escaped; a deviation or tolerance that is not a number (NaN,
+    e.g. a check that raised) shows as "-", the check's summary saying why.
 
     Parameters
     ----------
@@ -159,8 +213,9 @@ def write_report(results, outdir):
              "|---|---|---|---|---|---|"]
     for spec, outs in results:
         for r in outs:
-            lines.append(f"| {spec.name} | {spec.reference} | {r.name} | {r.deviation:.3g} | "
-                         f"{r.tolerance:.3g} | {'pass' if r.passed else 'FAIL'} |")
+            cells = (spec.name, spec.reference, r.name, fmt_number(r.deviation),
+                     fmt_number(r.tolerance), "pass" if r.passed else "FAIL")
+            lines.append("| " + " | ".join(_cell(c) for c in cells) + " |")
     lines.append("")
     for spec, outs in results:
         lines += [f"## {spec.name}", "", f"Reference: {spec.reference}", ""]
