@@ -120,6 +120,9 @@ class Simulation:
         self._limits = (lim.get("capsize_roll", math.pi / 2), lim.get("max_pitch", math.pi / 3),
                         lim.get("max_speed", 1e3))
         self._badqacc = int(mujoco.mjtWarning.mjWARN_BADQACC)
+        # the ship's own fastest modes bound dt (the wave plugins check the sea's)
+        from mjship.sim.timestep import check_dt
+        check_dt(self)
         self._prepare_solver()
         self.compiled = self._prepare_compiled(compiled)
 
