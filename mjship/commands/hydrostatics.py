@@ -101,6 +101,29 @@ def compute(ship, heels_deg, free_trim=True):
     }
 
 
+def warn_unstable(upright, file):
+    """Print one warning line to stderr when GM_T or GM_L <= 0 (unstable upright).
+
+    Parameters
+    ----------
+    upright : dict
+        Upright hydrostatics (``gm_t``, ``gm_l`` [m]).
+    file : str
+        The ship file, named in the warning.
+
+    Returns
+    -------
+    bool
+        Whether a warning was printed.
+    """
+    bad = [f"{k} {upright[key]:.4f} m" for k, key in (("GM_T", "gm_t"), ("GM_L", "gm_l"))
+           if not upright[key] > 0]
+    if bad:
+        print(f"mjship hydrostatics: warning: {', '.join(bad)} <= 0: the ship is unstable "
+              f"upright ({file}); the GZ curve shows where it comes to rest", file=sys.stderr)
+    return bool(bad)
+
+
 def _json_safe(o):
     """NaN (e.g. the draft at 90 deg heel) -> null, so the output is strict JSON."""
     if isinstance(o, dict):
@@ -120,6 +143,7 @@ def run(args):
     heels = parse_heels(args.heel)
     ship = Ship.from_toml(args.ship)
     res = compute(ship, heels, free_trim=not args.fixed_trim)
+    warn_unstable(res["upright"], args.ship)
     if args.json:
         json.dump(_json_safe(res), sys.stdout, indent=2, allow_nan=False)
         print()

@@ -1,10 +1,12 @@
 """``mjship rao SHIP.toml --speed ... --heading ... --out rao.nc --plot rao.png``: coupled 6-DOF
-RAOs (mjship.frequency) from strip theory, or from a HydroDB file (--hydrodb, e.g. Capytaine's)."""
+RAOs (mjship.frequency) from strip theory, or from a HydroDB file (--hydrodb, e.g. Capytaine's),
+at the database's own frequencies (--omega with --hydrodb is refused)."""
 from __future__ import annotations
 
 import numpy as np
 
 from mjship.commands.coefficients import add_common, build, headings, speeds
+from mjship.errors import InputError
 
 
 def add_parser(sub):
@@ -20,7 +22,8 @@ def add_parser(sub):
                         "sqrt((I44 + A44) C44) at the roll natural frequency")
     p.add_argument("--out", required=True, help="output netCDF file")
     p.add_argument("--plot", help="PNG of |RAO| per DOF")
-    p.set_defaults(func=run)
+    # --omega left unset is told apart from --omega given: with --hydrodb it is refused
+    p.set_defaults(func=run, omega=None, omega_default=p.get_default("omega"))
 
 
 def run(args):
@@ -33,8 +36,18 @@ def run(args):
     u, b = speeds(args.speed), headings(args.heading)
     if args.hydrodb:
         db = load_hydrodb(args.hydrodb)
+        if args.omega is not None:
+            w = db["omega"].values
+            raise InputError(
+                f"--omega does not apply with --hydrodb: the RAOs are solved at the database's "
+                f"own {w.size} frequencies, {w.min():g} to {w.max():g} rad/s (its coefficients "
+                f"are not interpolated); leave out --omega, or make a database at these "
+                f"frequencies with `mjship coefficients --omega`", file=args.hydrodb,
+                field="--omega", value=list(args.omega))
         name = db.attrs.get("source", args.hydrodb)
     else:
+        if args.omega is None:
+            args.omega = args.omega_default
         ship, db = build(args, u, b)
         name = ship.name
     Bx, wn = critical_roll_damping(db, args.roll_damping) if args.roll_damping else (None, None)
