@@ -1,7 +1,8 @@
 """Real-time factor of the body-nonlinear Froude-Krylov run (mjship.plugins.froude_krylov) on the
 2268-face DYNING pontoon box in the 100-component JONSWAP sea of bench_timedomain.py (state-space
 radiation, linear diffraction, roll damping), one core: the plugin's compiled step
-(evaluation "fast") and its numpy reference ("exact"), against the aim of 200x real time and
+(evaluation "fast": float32 sea sums with a proven error bound; "fast64": the same pass in
+double precision, the previous "fast", i.e. "before") and its numpy reference ("exact"), against the aim of 200x real time and
 the MuJoCo floor (bare mj_step of the same model, measured in the same run). CPU time
 (time.process_time) is the figure on a shared machine; wall time beside it.
 
@@ -76,7 +77,7 @@ def main():
     print(f"{'':28s} {'wall us/step':>12s} {'cpu us/step':>12s} {'RTF (cpu)':>10s}"
           f" {'aim ratio':>9s} {'x floor':>8s}")
     rows = []
-    for ev in ("fast", "exact"):
+    for ev in ("fast", "fast64", "exact"):
         sim, wall, cpu, n = timed_run(mesh, a.duration, a.dt, ev)
         if fw is None:
             fw, fc = floor(sim, max(steps, 2000))
@@ -86,6 +87,9 @@ def main():
         rtf = a.dt / c
         print(f"{name:28s} {w * 1e6:12.1f} {c * 1e6:12.1f} {rtf:10.0f} {rtf / AIM:9.2f}"
               f" {c / fc:8.1f}")
+    print(f"before (fast64) -> after (fast): {rows[1][2] * 1e6:.1f} -> {rows[0][2] * 1e6:.1f} "
+          f"CPU us/step, {a.dt / rows[1][2]:.0f}x -> {a.dt / rows[0][2]:.0f}x real time, "
+          f"speed-up {rows[1][2] / rows[0][2]:.2f}")
 
 
 if __name__ == "__main__":

@@ -46,8 +46,10 @@ class FroudeKrylov(WaveExcitation):
         position=f'"{default_position}"') + (
         Parameter("diffraction", "", "true", "add the linear diffraction force"),
         Parameter("evaluation", "", '"fast"',
-                  '"fast": one compiled pass (sea sums, clipping, integral; same arithmetic, '
-                  'double precision); "exact": the numpy reference path (Sea and '
+                  '"fast": one compiled pass with the sea sums in single precision and a '
+                  'proven bound on the wrench error (error_bound, each step; far below 0.5 % '
+                  'of the wrench); "fast64": the same pass in double precision (the numpy '
+                  'path to round-off); "exact": the numpy reference path (Sea and '
                   'WettedSurface calls)'),
     )
 
@@ -55,8 +57,8 @@ class FroudeKrylov(WaveExcitation):
         super().__init__(ship, params, scenario)
         self.diffraction = bool(self.p.params.get("diffraction", True))
         self.evaluation = self.p.params.get("evaluation", "fast")
-        if self.evaluation not in ("fast", "exact"):
-            raise InputError("must be 'fast' or 'exact'", file=self.p.file,
+        if self.evaluation not in ("fast", "fast64", "exact"):
+            raise InputError("must be 'fast', 'fast64' or 'exact'", file=self.p.file,
                              field=self.p.field("evaluation"), value=self.evaluation)
         if scenario is not None:
             for i, (name, *_) in enumerate(getattr(scenario, "plugins", [])):
@@ -92,11 +94,12 @@ class FroudeKrylov(WaveExcitation):
         self._xy0 = np.zeros((n, 2))
         self._eta0 = np.zeros(n)
         self._fast = None
-        if sea is not None and self.evaluation == "fast":
+        self.error_bound = np.zeros(2)      # bounds on |dF|, |dM| of the last "fast" step
+        if sea is not None and self.evaluation in ("fast", "fast64"):
             from mjship.geometry.clip import _kernels
             kern = _kernels()
-            if kern is not None and hasattr(kern, "fk_wrench"):
-                self._fast = kern.fk_wrench
+            if kern is not None and hasattr(kern, "fk_wrench32"):
+                self._fast = kern.fk_wrench if self.evaluation == "fast64" else kern.fk_wrench32
                 c64 = lambda a: np.ascontiguousarray(a, np.float64)       # noqa: E731
                 finite = bool(np.isfinite(sea.depth))
                 with np.errstate(divide="ignore"):
@@ -110,6 +113,81 @@ class FroudeKrylov(WaveExcitation):
                               float(sea.depth) if finite else 0.0)
                 self._work = (np.zeros(n, bool), np.zeros(n, np.intp)) + tuple(
                     np.zeros(n) for _ in range(5)) + (np.zeros(n),)
+                if self.evaluation == "fast":
+                    self._setup32(sea, finite, dp)
+
+    def _setup32(self, sea, finite, dp):
+        """float32 tables and the error bounds of the single-precision sums (``_bounds``)."""
+        f32 = lambda a: np.ascontiguousarray(a, np.float32)       # noqa: E731
+        kx, ky, amp, k, q, coef = self._comp[:6]
+        s = self.surface
+        n, nc = s.vertices.shape[0], kx.size
+        self._t32 = (f32(kx), f32(ky), amp, f32(amp), f32(k), f32(q), f32(coef))
+        self._rnorm = np.ascontiguousarray(np.linalg.norm(s.vertices, axis=1))
+        self._area = np.ascontiguousarray(np.linalg.norm(np.asarray(s._s), axis=1))
+        self._d_eta1, self._d_p1 = self._bounds(sea, finite, dp)
+        self._work32 = (np.zeros(n, bool), np.zeros(n, bool), np.zeros(nc, np.float32),
+                        np.zeros(nc, np.float32), np.zeros(nc, np.float32), np.zeros(n),
+                        self.error_bound)
+
+    def _bounds(self, sea, finite, dp):
+        """Proven bounds (ramp factor 1) on the float32 elevation's and dynamic pressure's error
+        at a vertex (mjship.geometry._kernels.fk_wrench32), u = 2^-24, n_c components:
+
+        * phase theta_j = kx_j dx + ky_j dy + c0_j, dx, dy from G (|dx, dy| <= rho = max |r -
+          r_G| over the hull), c0_j in [-pi, pi]: |theta_j| <= T_j = k_j rho + pi; the roundings
+          of kx, ky, dx, dy, c0 to float32 and of the three operations give |d theta_j| <=
+          u (2.01 k_j rho + pi + 3 T_j) (|kx dx| + |ky dy| <= k rho by Cauchy-Schwarz);
+        * cosine: e_j = |d theta_j| + COS32_ERR(T_j + |d theta_j|) (cos is 1-Lipschitz);
+        * elevation: the float32 dot product of n_c terms (amplitudes rounded, any order)
+          errs by <= gamma sum |a_j c_j|, gamma = (n_c + 1) u / (1 - (n_c + 1) u) [Higham 3.1],
+          so d_eta <= sum a_j (e_j + u (1 + e_j)) + gamma sum a_j (1 + e_j) (1 + u), plus
+          1e-15 sum a_j for the float64 steps;
+        * depth factor f_j = e^{k_j z'} (+ q_j e^{-k_j z'} at finite depth), z' the mapped
+          depth (<= zmax = 0 with Wheeler / vertical stretching, <= sum a + d_eta with none), so
+          f_j <= F_j = e^{k_j zmax} (+ q_j e^{-k_j zmax}: z' + q/z'-type factors grow with z'
+          above -h); z' errs by dz = W d_eta (Wheeler: W = 1 deep, h / (h - sum a - d_eta)
+          finite; otherwise dz = 0, z exact), the argument x = k z' by k dz + 6.1 u |x| + 3.1 u
+          (roundings of k, z', the product and of fexp32's reduction), whose effect on
+          e^x is <= e^x (e^{k dz} - 1) + 6.2 u |x| e^x + 3.2 u e^x, and |x| e^x <= M_j =
+          max(1/e, k zmax e^{k zmax}) over x <= k zmax (the same for q e^{-k z'} = e^{-k(2h +
+          z')} with |x| <= k h); with the polynomial's relative error P = EXP32_ERR(0):
+          |d f_j| <= 1.001 (F_j (e^{k dz} - 1 + P + 5.2 u) + m 6.2 u M_j), m = 2 finite, 1 deep,
+          the factor 1.001 covering the second-order products (every relative term < 1e-3);
+        * pressure: terms g_j = f_j c_j rounded, |g_j| <= G_j = (F_j + d f_j)(1 + e_j)(1 + u),
+          |d g_j| <= F_j e_j + d f_j (1 + e_j) + u G_j; the dot with the coefficients C_j =
+          rho g a_j / (1 + q_j) (rounded): d_p <= sum |C_j| (d g_j + 2 u G_j) + gamma sum |C_j|
+          G_j, plus 1e-9 rho g for the float64 sum p = r p_dyn - rho g z.
+
+        Returns (d_eta [m], d_p [Pa]) at ramp factor 1; both scale with the ramp factor."""
+        from mjship.waves._kernels import COS32_ERR, EXP32_ERR, U32 as u
+        kx, ky, amp, k, q, coef = self._comp[:6]
+        nc = k.size
+        rho_max = float(self._rnorm.max())
+        T = k * rho_max + np.pi
+        dth = u * (2.01 * k * rho_max + np.pi + 3.0 * T)
+        e = dth + np.array([COS32_ERR(x) for x in T + dth])
+        gam = (nc + 1) * u / (1.0 - (nc + 1) * u)
+        a_sum = float(np.sum(amp))
+        d_eta = float(np.sum(amp * (e + u * (1 + e))) + gam * np.sum(amp * (1 + e)) * (1 + u)
+                      + 1e-15 * a_sum)
+        st = sea.stretching
+        zmax = 0.0 if st in ("wheeler", "vertical") else a_sum + d_eta
+        h = float(sea.depth) if finite else np.inf
+        if st == "wheeler":
+            W = h / (h - a_sum - d_eta) if finite else 1.0
+            dz = W * d_eta
+        else:
+            dz = 0.0
+        F = np.exp(k * zmax) + (q * np.exp(-k * zmax) if finite else 0.0)
+        M = np.maximum(1.0 / np.e, k * zmax * np.exp(k * zmax))
+        P = EXP32_ERR(0.0)
+        df = 1.001 * (F * (np.expm1(k * dz) + P + 5.2 * u) + (2 if finite else 1) * 6.2 * u * M)
+        G = (F + df) * (1 + e) * (1 + u)
+        dg = F * e + df * (1 + e) + u * G
+        C = np.abs(coef)
+        d_p = float(np.sum(C * (dg + 2 * u * G)) + gam * np.sum(C * G) + 1e-9 * self.rho * self.g)
+        return d_eta, d_p
 
     def _surely_dry(self, v, t, r):
         """Vertices whose every face is certainly above the surface, from the elevation last
@@ -177,6 +255,13 @@ class FroudeKrylov(WaveExcitation):
         s = self.surface
         R = np.ascontiguousarray(state.R, float)
         pos = np.ascontiguousarray(state.pos, float)
+        if self.evaluation == "fast":
+            w = self._work32
+            return self._fast(s.vertices, s.faces, s._s, self._area, self._rnorm, R, pos,
+                              float(t), float(sea.ramp_factor(t)), kx, ky, c, *self._t32,
+                              finite, stretch, depth, self.rho * self.g, self._a_sum,
+                              self._edge, self._s_t, self._s_x, self._d_eta1, self._d_p1,
+                              self._t0, self._r0, self._xy0, self._eta0, *w)
         return self._fast(s.vertices, s.faces, s._s, R, pos, float(t),
                           float(sea.ramp_factor(t)), kx, ky, c, amp, k, q, coef, finite,
                           stretch, depth, self.rho * self.g, self._a_sum, self._edge,

@@ -1,4 +1,5 @@
-"""The froude_krylov plugin's compiled step (evaluation = "fast", mjship.geometry._kernels.fk_wrench)
+"""The froude_krylov plugin's compiled steps (evaluation = "fast": fk_wrench32, float32 sums with
+a proven error bound; "fast64": fk_wrench, double precision)
 against its numpy reference path (evaluation = "exact"): the wrench along a moving, rolling pose
 in a steep irregular sea, and a short simulation of both."""
 
@@ -36,10 +37,44 @@ def _sim(case, evaluation, duration=0.2, waves=WAVES):
     return rec, sim, next(p for p in sim.plugins if type(p).__name__ == "FroudeKrylov")
 
 
+def _poses(fast, exact, st, n=150):
+    """Wrenches of both along a moving, rolling pose (roll 0.3 rad), and fast's bounds."""
+    F, E, B = [], [], []
+    for k in range(n):
+        t = 0.05 * k
+        st.R = rotation_matrix(0.3 * np.sin(1.3 * t), 0.05 * np.sin(0.7 * t), 0.1 * t)
+        st.pos = np.array([0.02 * t, 0.1 * np.sin(t), -0.45 + 0.15 * np.cos(2 * t)])
+        F.append(fast.force(t, st, np.zeros(0)))
+        B.append(fast.error_bound.copy())
+        E.append(exact.force(t, st, np.zeros(0)))
+    return np.array(F), np.array(E), np.array(B)
+
+
+@pytest.mark.parametrize("stretching", ["wheeler", "none"])
+def test_fast32_wrench_within_its_bound_in_steep_waves(case, stretching):
+    """evaluation "fast" (float32 sea sums): the wrench within 0.5 % of the exact one per DOF
+    over a steep irregular sea (Hs 0.3 m on the 3 m pontoon, 100 components, roll 0.3 rad),
+    and the proven bound (fk_wrench32 / FroudeKrylov._bounds) at least the measured error at
+    every step (plus 1e-12 of the wrench for the float64 steps' own round-off)."""
+    waves = dict(WAVES, stretching=stretching)
+    _, sim, fast = _sim(case, "fast", waves=waves)
+    _, _, exact = _sim(case, "exact", waves=waves)
+    if fast._fast is None:
+        pytest.skip("compiled kernels unavailable")
+    F, E, B = _poses(fast, exact, sim.state())
+    dF = np.abs(F - E)
+    Emax = np.abs(E).max(axis=0)
+    assert np.all(dF.max(axis=0) <= 0.005 * Emax), dF.max(axis=0) / Emax    # measured ~5e-7
+    tol = 1e-12 * Emax.max()
+    assert np.all(dF[:, :3] <= B[:, :1] + tol), (dF[:, :3] - B[:, :1]).max()
+    assert np.all(dF[:, 3:] <= B[:, 1:] + tol), (dF[:, 3:] - B[:, 1:]).max()
+    assert np.all(B[:, 0].max() <= 0.005 * Emax[:3]), B[:, 0].max() / Emax[:3]  # forces
+
+
 @pytest.mark.parametrize("stretching", ["wheeler", "none"])
 def test_fast_wrench_matches_exact_in_steep_waves(case, stretching):
     waves = dict(WAVES, stretching=stretching)
-    _, sim, fast = _sim(case, "fast", waves=waves)
+    _, sim, fast = _sim(case, "fast64", waves=waves)
     _, _, exact = _sim(case, "exact", waves=waves)
     if fast._fast is None:
         pytest.skip("compiled kernels unavailable")
@@ -59,10 +94,13 @@ def test_fast_wrench_matches_exact_in_steep_waves(case, stretching):
 
 
 def test_fast_run_matches_exact_run(case):
-    rf, *_ = _sim(case, "fast", duration=3.0)
+    r32, *_ = _sim(case, "fast", duration=3.0)
+    rf, *_ = _sim(case, "fast64", duration=3.0)
     re_, *_ = _sim(case, "exact", duration=3.0)
     a, b = rf["displacement"].values, re_["displacement"].values
     assert np.abs(a - b).max() <= 1e-9 * max(1.0, np.abs(b).max())
+    c = r32["displacement"].values
+    assert np.abs(c - b).max() <= 1e-5 * max(1.0, np.abs(b).max())
 
 
 def test_evaluation_parameter_checked(case):

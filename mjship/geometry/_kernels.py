@@ -355,3 +355,145 @@ def fk_wrench(r, faces, S, R, pos, t, ramp, kx, ky, c, amp, k, q, coef, finite, 
     acc = np.zeros(6)
     accumulate(r, faces, S, d, out_p, acc)
     return _to_earth(acc, R, pos, pos, -1.0)
+
+
+# -- single-precision variant with a proven error bound (evaluation "fast") --
+
+from mjship.waves._kernels import fcos32, fexp32  # noqa: E402
+
+
+@njit(fastmath=True, cache=True, nogil=True, boundscheck=False)
+def _dot32(a, b, n):
+    """sum_j a_j b_j in float32, any order (reassociated: vectorised); |error| <= n u sum|a_j b_j|
+    with u = 2^-24 (the bound of any summation order, Higham, Accuracy and Stability, 4.2, plus
+    the products' rounding)."""
+    s = np.float32(0.0)
+    for j in range(n):
+        s += a[j] * b[j]
+    return s
+
+
+@njit(**_OPTS)
+def fk_wrench32(r, faces, S, area, rnorm, R, pos, t, ramp, kx, ky, c, kx32, ky32, amp, amp32,
+                k32, q32, coef32, finite, stretch, depth, rho_g, a_sum, edge, s_t, s_x,
+                d_eta1, d_p1, t0, r0, xy0, eta0, need, keep, cb, pb, c032, out_p, bound):
+    """fk_wrench with the component sums in float32 and a proven bound on the error.
+
+    As :func:`fk_wrench` (vertex placement, dry-vertex bounds, clipping and the pressure
+    integral in float64), but the cosines and exponentials of the sea sums in float32
+    (mjship.waves._kernels.fcos32 / fexp32), one vertex at a time over the components (8 lanes),
+    the elevation's cosines reused for the pressure (same phase at the vertex's horizontal
+    position). Phases about G: theta_j = kx_j (x - x_G) + ky_j (y - y_G) + c0_j with
+    c0_j = c_j + kx_j x_G + ky_j y_G reduced to [-pi, pi] in float64, so |theta_j| <=
+    k_j max|r| + pi whatever the ship's position.
+
+    d_eta1, d_p1: bounds (ramp factor 1) on the error of the elevation and of the dynamic pressure
+    at a vertex (the plugin's ``_bounds``); every vertex with |z - eta| <= ramp d_eta1 has its
+    elevation recomputed in float64 (fcos), so wet / dry is decided as in float64. ``bound``
+    (2,) receives the bounds on |F_fast - F_exact| and |M_fast - M_exact| (each component), from
+    the faces: the wet part of a face changes only inside the strip |d| <= d_eta, a fraction
+    <= 4 d_eta / (d_max - d_min) of its area (the density of a linear function over a triangle
+    is at most 2 / (d_max - d_min)), so |dF| <= sum_f A_f (dp + frac_f (P_f + dp)) with dp the
+    pressure error bound at the vertices and P_f the largest |p| of its vertices, and |dM| the
+    same sum weighted by the face's largest |r - r_G|.
+
+    Returns (6,) force [N] and moment about G [N m], earth frame.
+    """
+    n = r.shape[0]
+    nc = kx.shape[0]
+    v = np.empty((n, 3))
+    for i in range(n):
+        x, y, z = r[i, 0], r[i, 1], r[i, 2]
+        for kk in range(3):
+            v[i, kk] = R[kk, 0] * x + R[kk, 1] * y + R[kk, 2] * z + pos[kk]
+    d_eta = ramp * d_eta1
+    crest = ramp * a_sum + edge + d_eta1
+    for i in range(n):
+        dx = v[i, 0] - xy0[i, 0]
+        dy = v[i, 1] - xy0[i, 1]
+        if t0[i] == -np.inf:
+            need[i] = False
+        else:
+            b = (s_t * abs(t - t0[i]) + a_sum * abs(ramp - r0[i])
+                 + s_x * np.sqrt(dx * dx + dy * dy) + d_eta1)
+            need[i] = v[i, 2] > eta0[i] + b
+    for i in range(n):
+        keep[i] = False
+    for f in range(faces.shape[0]):
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        if not (need[i0] and need[i1] and need[i2]):
+            keep[i0] = True
+            keep[i1] = True
+            keep[i2] = True
+    two_pi = 2.0 * np.pi
+    for j in range(nc):
+        c0 = c[j] + kx[j] * pos[0] + ky[j] * pos[1]
+        c0 -= two_pi * np.floor(c0 / two_pi + 0.5)
+        c032[j] = np.float32(c0)
+    d = np.empty(n)
+    rg = ramp * rho_g
+    for i in range(n):
+        z = v[i, 2]
+        if not (keep[i] and z < crest):
+            d[i] = z - eta0[i]
+            out_p[i] = -rho_g * d[i]
+            continue
+        dx32 = np.float32(v[i, 0] - pos[0])
+        dy32 = np.float32(v[i, 1] - pos[1])
+        for j in range(nc):
+            cb[j] = fcos32(kx32[j] * dx32 + ky32[j] * dy32 + c032[j])
+        e = ramp * np.float64(_dot32(amp32, cb, nc))
+        if abs(z - e) <= d_eta:          # wet or dry not certain in float32: float64 sum
+            s = 0.0
+            for j in range(nc):
+                s += amp[j] * fcos(v[i, 0] * kx[j] + v[i, 1] * ky[j] + c[j])
+            e = ramp * s
+        eta0[i] = e
+        t0[i] = t
+        r0[i] = ramp
+        xy0[i, 0] = v[i, 0]
+        xy0[i, 1] = v[i, 1]
+        d[i] = z - e
+        if z <= e:
+            if stretch == 1:
+                zm = depth * (z - e) / (depth + e) if finite else z - e
+            elif stretch == 2:
+                zm = min(z, 0.0)
+            else:
+                zm = z
+            zm32 = np.float32(zm)
+            if finite:
+                for j in range(nc):
+                    ex = fexp32(k32[j] * zm32)
+                    pb[j] = (ex + q32[j] / ex) * cb[j]
+            else:
+                for j in range(nc):
+                    pb[j] = fexp32(k32[j] * zm32) * cb[j]
+            out_p[i] = ramp * np.float64(_dot32(coef32, pb, nc)) - rho_g * z
+        else:
+            out_p[i] = -rho_g * d[i]
+    acc = np.zeros(6)
+    accumulate(r, faces, S, d, out_p, acc)
+    # the error bound, face by face
+    dp = max(ramp * d_p1, rho_g * d_eta)
+    bf = 0.0
+    bm = 0.0
+    for f in range(faces.shape[0]):
+        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+        d0, d1, d2 = d[i0], d[i1], d[i2]
+        dmin = min(d0, min(d1, d2))
+        if dmin >= 0.0:
+            continue
+        dmax = max(d0, max(d1, d2))
+        bb = dp
+        if dmax >= 0.0:
+            pm = max(abs(out_p[i0]), max(abs(out_p[i1]), abs(out_p[i2]))) + dp
+            span = dmax - dmin - 2.0 * d_eta
+            frac = 1.0 if span <= 4.0 * d_eta else 4.0 * d_eta / span
+            bb += frac * pm
+        bb *= area[f]
+        bf += bb
+        bm += bb * max(rnorm[i0], max(rnorm[i1], rnorm[i2]))
+    bound[0] = bf
+    bound[1] = bm
+    return _to_earth(acc, R, pos, pos, -1.0)

@@ -153,3 +153,100 @@ def vexp(x, out):
     """out = exp(x) elementwise (tests of the exponential)."""
     for i in range(x.shape[0]):
         out[i] = fexp(x[i])
+
+
+# -- single-precision cosine and exponential with stated error bounds (the froude_krylov
+#    plugin's "fast" evaluation, mjship.geometry._kernels.fk_wrench32) --
+#
+# Both are branch-free and vectorise over float32 lanes (8 per AVX2 register). u = 2^-24 is the
+# float32 unit roundoff. The bounds below are proven, not fitted (tests/test_froude_krylov_fast.py
+# checks them against float64 over the range):
+#
+# * fcos32(theta), |theta| <= T: reduction r = (theta - n C1) - n C2 with n = floor(theta / 2 pi
+#   + 1/2), C1 = 6.28125 (8 significant bits, so n C1 is exact for |n| < 2^16) and C2 = 2 pi - C1
+#   rounded to float32; then cos(r) = -sin(y), y = |r| - pi / 2 in [-pi/2, pi/2] (up to rounding),
+#   sin(y) by its Taylor polynomial to degree 11: the alternating series' first omitted term bounds
+#   the truncation, (pi/2)^13 / 13! = 5.7e-8. Absolute error, with the argument's own rounding
+#   excluded: <= u (3 (T + 2 pi) + 15) + 5.7e-8 (three roundings in the reduction of magnitude
+#   <= T + 2 pi, the Horner steps: 6 operations on values < 1.6 and the coefficients' rounding).
+#   COS32_ERR(T) returns that figure.
+# * fexp32(x), x in [-80, 80]: n = floor(x log2 e + 1/2), r = (x - n L1) - n L2 with L1 =
+#   0.693359375 (9 bits: n L1 exact for |n| < 2^15), |r| <= ln 2 / 2 + 1e-6; Taylor to degree 7,
+#   truncation <= |r|^8 / 8! e^|r| = 7.5e-9 relative; Horner (8 steps on values <= 1.42), the
+#   coefficients and the final scaling: <= 12 u relative; the reduction's two roundings (at
+#   magnitude <= |x| + 1) shift the argument by <= 3 u (|x| + 1), a relative error
+#   e^{3u(|x|+1)} - 1. EXP32_ERR(xmax) = 7.5e-9 + 12 u + expm1(3 u (xmax + 1)) for |x| <= xmax.
+
+_F32 = np.float32
+_C1_2PI = _F32(6.28125)
+_C2_2PI = _F32(2.0 * np.pi - 6.28125)
+_INV_2PI = _F32(1.0 / (2.0 * np.pi))
+_PIO2_32 = _F32(np.pi / 2.0)
+_HALF32 = _F32(0.5)
+_ONE32 = _F32(1.0)
+_T3, _T5, _T7 = _F32(-1.0 / 6.0), _F32(1.0 / 120.0), _F32(-1.0 / 5040.0)
+_T9, _T11 = _F32(1.0 / 362880.0), _F32(-1.0 / 39916800.0)
+_LOG2E32 = _F32(1.4426950408889634)
+_L1 = _F32(0.693359375)
+_L2 = _F32(np.log(2.0) - 0.693359375)
+_XLO, _XHI = _F32(-80.0), _F32(80.0)
+_E2, _E3, _E4 = _F32(0.5), _F32(1.0 / 6.0), _F32(1.0 / 24.0)
+_E5, _E6, _E7 = _F32(1.0 / 120.0), _F32(1.0 / 720.0), _F32(1.0 / 5040.0)
+U32 = 2.0 ** -24
+
+
+def COS32_ERR(T):
+    """Bound on |fcos32(theta) - cos(theta)| for |theta| <= T (theta exact in float32)."""
+    return U32 * (3.0 * (T + 2.0 * np.pi) + 15.0) + 5.7e-8
+
+
+def EXP32_ERR(xmax):
+    """Bound on |fexp32(x) / exp(x) - 1| for |x| <= xmax (x exact in float32)."""
+    return 7.5e-9 + U32 * 12.0 + np.expm1(3.0 * U32 * (xmax + 1.0))
+
+
+@intrinsic
+def _f32_from_bits(typingctx, i):
+    """The float32 with the bits of the int32 i."""
+    if i != types.int32:
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], ir.FloatType())
+    return types.float32(types.int32), codegen
+
+
+@njit(inline="always", fastmath={"contract"})
+def fcos32(theta):
+    """cos(theta) in float32 (theta float32), branch-free; error bound COS32_ERR."""
+    n = np.floor(theta * _INV_2PI + _HALF32)
+    r = (theta - n * _C1_2PI) - n * _C2_2PI
+    y = abs(r) - _PIO2_32
+    z = y * y
+    s = y + y * z * (_T3 + z * (_T5 + z * (_T7 + z * (_T9 + z * _T11))))
+    return -s
+
+
+@njit(inline="always", fastmath={"contract"})
+def fexp32(x):
+    """exp(x) in float32 (x float32, clamped to [-80, 80]), branch-free; bound EXP32_ERR."""
+    x = min(max(x, _XLO), _XHI)
+    n = np.floor(x * _LOG2E32 + _HALF32)
+    r = (x - n * _L1) - n * _L2
+    p = _ONE32 + r * (_ONE32 + r * (_E2 + r * (_E3 + r * (_E4 + r * (_E5 + r * (
+        _E6 + r * _E7))))))
+    return p * _f32_from_bits(np.int32((np.int32(n) + np.int32(127)) << np.int32(23)))
+
+
+@njit(**_OPTS)
+def vcos32(theta, out):
+    """out = fcos32(theta) elementwise (float32; tests of the bound)."""
+    for i in range(theta.shape[0]):
+        out[i] = fcos32(theta[i])
+
+
+@njit(**_OPTS)
+def vexp32(x, out):
+    """out = fexp32(x) elementwise (float32; tests of the bound)."""
+    for i in range(x.shape[0]):
+        out[i] = fexp32(x[i])
