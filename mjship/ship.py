@@ -8,14 +8,18 @@ A ship file (all lengths in m, masses in kg; see ``assets/ships/*.toml``)::
 
     [hull]
     type = "box"                 # box | wigley | lewis | mesh
-    length = 100.0
-    beam = 16.0
-    depth = 10.0
+    length = 100.0               # box, wigley, lewis
+    beam = 16.0                  # box, wigley, lewis
+    depth = 10.0                 # box, wigley, lewis
     draft = 6.0                  # design draft (wigley, lewis)
     cb = 0.6                     # block coefficient (lewis)
+    cm = 0.98                    # midship coefficient (lewis, optional)
+    resolution = {}              # passed to the generator (box, wigley, lewis: panel counts)
     file = "hull.stl"            # mesh (relative to the ship file)
-    scale = 1.0                  # mesh units to metres
-    resolution = {}              # passed to the generator (panel counts)
+    scale = 1.0                  # mesh: mesh units to metres
+    origin = "keel"              # mesh: where the mesh's z = 0 is: "keel" (the baseline, the
+                                 #   default) or "waterline" (usual for CAD exports)
+    offset = [0.0, 0.0, 0.0]     # mesh: translation [m] added to the (scaled) vertices
 
     [loading]
     draft = 6.0                  # either the loaded draft ...
@@ -29,7 +33,14 @@ A ship file (all lengths in m, masses in kg; see ``assets/ships/*.toml``)::
     [[compartments]]             # read by the flooding model
     [[openings]]
 
-The hull frame has x forward, y to port, z up from the baseline (mjship.conventions).
+The hull frame has x forward, y to port, z up from the baseline (mjship.conventions): the keel
+is at z = 0 and drafts and KG are heights above it. A mesh hull is scaled (``scale``), then put
+in that frame: with ``origin = "waterline"`` it is lifted so that its lowest point is at z = 0
+(the vertical lift is the mesh's keel depth below its origin), then ``offset`` is added (e.g.
+``offset = [-72.0, 0.0, 0.0]`` to move an origin at the aft perpendicular to midships, or
+``offset = [0.0, 0.0, 6.0]`` to lift a mesh whose origin is 6 m above the keel). A mesh whose
+lowest point ends up well below z = 0 is refused with what to set. Each hull type takes only
+its own keys (the comments above); a key of another type is refused, not ignored.
 """
 from __future__ import annotations
 
@@ -46,13 +57,24 @@ from mjship.inputs import TableReader as _Reader, check_keys, parse_toml, read_t
 _SECTIONS = {
     "ship": {"name", "rho", "g", "description"},
     "hull": {"type", "length", "beam", "depth", "draft", "cb", "cm", "file", "scale",
-             "resolution", "offset"},
+             "resolution", "offset", "origin"},
     "loading": {"draft", "displacement", "kg", "lcg", "tcg", "gyradius", "inertia"},
     "appendages": {"bilge_keels", "fins"},
     "compartments": None,
     "openings": None,
 }
 _HULL_TYPES = {"box", "wigley", "lewis", "mesh"}
+# the [hull] keys each hull type reads (any other is refused rather than silently ignored)
+_HULL_KEYS = {
+    "box": {"type", "length", "beam", "depth", "resolution"},
+    "wigley": {"type", "length", "beam", "depth", "draft", "resolution"},
+    "lewis": {"type", "length", "beam", "depth", "draft", "cb", "cm", "resolution"},
+    "mesh": {"type", "file", "scale", "origin", "offset"},
+}
+_ORIGINS = ("keel", "waterline")
+# a mesh whose lowest point is further below z = 0 than this fraction of its height is not in the
+# hull frame (keel at z = 0)
+_KEEL_TOL = 1e-3
 
 
 @dataclass
@@ -212,6 +234,13 @@ def _build_hull(table, file, base_dir):
     r = _Reader(table, file, "hull")
     check_keys(table, _SECTIONS["hull"], file, "hull")
     kind = r.string("type", required=True, choices=_HULL_TYPES)
+    wrong = sorted(set(table) - _HULL_KEYS[kind])
+    if wrong:
+        key = wrong[0]
+        users = sorted(k for k, keys in _HULL_KEYS.items() if key in keys)
+        raise r.error(key, f"does not apply to a {kind} hull (it is a key of "
+                           f"{', '.join(users)} hulls; a {kind} hull takes "
+                           f"{', '.join(sorted(_HULL_KEYS[kind]))}): remove it")
     res = table.get("resolution", {})
     if not isinstance(res, dict):
         raise r.error("resolution", "must be a table of generator options")
@@ -221,9 +250,14 @@ def _build_hull(table, file, base_dir):
         if not mpath.exists():
             raise r.error("file", f"mesh file not found at {mpath}")
         mesh = load_mesh(mpath, scale=r.number("scale", 1.0, positive=True))
+        origin = r.string("origin", "keel", choices=_ORIGINS)
+        check_mesh(mesh, f"{file}: hull")
+        if origin == "waterline":  # the keel (lowest point) to z = 0
+            mesh.apply_translation([0.0, 0.0, -float(mesh.bounds[0][2])])
         offset = r.array("offset", (3,))
         if offset is not None:
             mesh.apply_translation(offset)
+        _check_keel(mesh, r, origin, offset)
         lo, hi = mesh.bounds
         dims = (hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2])
     else:
@@ -248,8 +282,29 @@ def _build_hull(table, file, base_dir):
         except TypeError as exc:  # unknown generator option
             raise r.error("resolution", f"bad generator option: {exc}") from None
         dims = (L, B, D)
-    check_mesh(mesh, f"{file}: hull")
+        check_mesh(mesh, f"{file}: hull")
     return mesh, dims, kind
+
+
+def _check_keel(mesh, r, origin, offset):
+    """Refuse a mesh hull whose lowest point lies well below z = 0 (not in the hull frame: keel at
+    z = 0), saying what to set."""
+    lo, hi = mesh.bounds
+    height = float(hi[2] - lo[2])
+    if lo[2] >= -_KEEL_TOL * height:
+        return
+    depth = -float(lo[2])
+    if offset is None and origin == "keel":
+        raise InputError(
+            f"the mesh's lowest point is {depth:.6g} m below its origin (z from {lo[2]:.6g} to "
+            f"{hi[2]:.6g} m): its origin looks like it is on the waterline (usual for CAD "
+            "exports), but mjship's hull frame has the keel at z = 0; set origin = \"waterline\" "
+            f"in [hull] (lifts the mesh {depth:.6g} m), or offset = [0.0, 0.0, {depth:.6g}]",
+            file=r.file, field=r.field("origin"), value=origin)
+    dz = 0.0 if offset is None else float(offset[2])
+    raise r.error("offset", f"the mesh's lowest point ends at z = {lo[2]:.6g} m, below the keel "
+                  f"at z = 0 (origin = \"{origin}\", vertical offset {dz:.6g} m): the hull frame "
+                  f"has the keel at z = 0; set the offset's z to {dz + depth:.6g}")
 
 
 def _load(table, mesh, dims, rho, g, file):

@@ -51,6 +51,16 @@ STF_L[2, 4] = 1.0
 _UNITS = ("N", "N", "N", "N m", "N m", "N m")  # force, moment per DOF_NAMES entry
 
 
+def _message(exc):
+    """An InputError's message without the 'field ..., value ...: ' prefix it was given."""
+    text = str(exc)
+    if exc.file is None and (exc.field is not None or exc.value is not None):
+        head = InputError("", field=exc.field, value=exc.value).args[0]
+        if text.startswith(head):
+            return text[len(head):]
+    return text
+
+
 def _mtime(path):
     import os
     try:
@@ -81,33 +91,34 @@ class Radiation(Plugin):
 
     def __init__(self, ship, params=None, scenario=None):
         super().__init__(ship, params, scenario)
+        # every parameter is read and checked here, before the database is loaded and K(t)
+        # computed and fitted (the slow part): a bad value is refused at once
         p = Params(self.name, params, scenario, self.parameter_names())
-        self.form = p.params.get("form", "statespace")
-        if self.form not in ("statespace", "convolution"):
-            raise InputError("must be 'statespace' or 'convolution'", file=p.file,
-                             field=p.field("form"), value=self.form)
+        if "hydrodb" not in p.params:
+            raise InputError("is required (the HydroDB netCDF file, relative to the scenario "
+                             "file)", file=p.file, field=p.field("hydrodb"))
+        self.form = p.string("form", "statespace", choices=("statespace", "convolution"))
         self.tol = p.number("tol", 0.005, nonnegative=True)
-        ds = p.hydrodb()
-        speed = p.params.get("speed")
+        if self.tol >= 1:
+            raise InputError("must be below 1 (a fraction of max |H_ij|, e.g. 0.005)",
+                             file=p.file, field=p.field("tol"), value=self.tol)
+        speed = p.number("speed") if p.has("speed") else None
         if speed is None and getattr(scenario, "speed", None) is not None:
             speed = scenario.speed
         if speed is None and scenario is not None and isinstance(getattr(scenario, "waves", None), dict):
             speed = scenario.waves.get("frame_speed")
         heading = np.radians(p.number("heading_deg", 180.0))
-        t_max = p.params.get("t_max")
-        t_max = None if t_max is None else p.number("t_max")
+        t_max = p.number("t_max", positive=True) if p.has("t_max") else None
         dofs = p.dofs()
-        a_inf = p.params.get("a_inf", "fit")
+        a_inf = p.string("a_inf", "fit", choices=("fit", "database"))
         self.U = 0.0 if speed is None else float(speed)
-        self.speed_terms = p.params.get("speed_terms", "stf")
-        if self.speed_terms not in ("stf", "database"):
-            raise InputError("must be 'stf' or 'database'", file=p.file,
-                             field=p.field("speed_terms"), value=self.speed_terms)
+        self.speed_terms = p.string("speed_terms", "stf", choices=("stf", "database"))
         self.stf = self.U != 0.0 and self.speed_terms == "stf"
+        if self.stf and self.form != "statespace":
+            raise InputError("the STF speed terms need form = 'statespace'", file=p.file,
+                             field=p.field("form"), value=self.form)
+        ds = p.hydrodb()
         if self.stf:
-            if self.form != "statespace":
-                raise InputError("the STF speed terms need form = 'statespace'", file=p.file,
-                                 field=p.field("form"), value=self.form)
             if np.linalg.norm(db_offset(ds, ship)) > 1e-6 * max(ship.length, 1.0):
                 raise InputError("the STF speed terms need a database about G",
                                  file=ds.attrs.get("source_file"), field="rotation_center",
@@ -119,8 +130,8 @@ class Radiation(Plugin):
         try:
             self.model = cached[0] if cached else rad.radiation_model(
                 ds, t_max=t_max, dofs_active=dofs, speed=speed, heading=heading, a_inf=a_inf)
-        except InputError as exc:
-            raise InputError(str(exc), file=ds.attrs.get("source_file"),
+        except InputError as exc:  # the database's fault: name its file
+            raise InputError(_message(exc), file=ds.attrs.get("source_file"),
                              field=exc.field, value=exc.value) from None
         T = transfer_matrix(db_offset(ds, ship))
         self.T = T

@@ -7,11 +7,48 @@ import numpy as np
 from mjship.errors import InputError
 
 
-def add_common(p):
-    """Add the strip-theory options shared by ``coefficients`` and ``rao`` to the parser ``p``."""
+# default frequencies of a HydroDB for the time domain, scaled with the draft T: omega_max^2 T / g
+# = 16 (4 sqrt(g/T), where the radiated waves are much shorter than the draft and the damping has
+# decayed), omega_min = omega_max / 100 (long waves: little damping below), 100 frequencies.
+# For T = 6 m that is 0.0511 to 5.11 rad/s (the default scenario's database: 0.05 to 5 rad/s).
+# mjship.radiation.check_frequencies accepts these for the assets' hulls (3 m to 154 m long).
+TD_OMEGA_MAX, TD_OMEGA_RATIO, TD_OMEGA_COUNT = 4.0, 100.0, 100
+
+
+def time_domain_frequencies(draft, g=9.81):
+    """Default HydroDB frequencies for the time domain (radiation memory K(t)).
+
+    Parameters
+    ----------
+    draft : float
+        Draft T [m].
+    g : float, optional
+        Gravity [m/s^2].
+
+    Returns
+    -------
+    tuple
+        (min [rad/s], max [rad/s], count), 3 significant digits.
+    """
+    hi = float(f"{TD_OMEGA_MAX * np.sqrt(g / draft):.3g}")
+    return float(f"{hi / TD_OMEGA_RATIO:.3g}"), hi, TD_OMEGA_COUNT
+
+
+def add_common(p, omega_default=(0.2, 2.0, 28)):
+    """Add the strip-theory options shared by ``coefficients`` and ``rao`` to the parser ``p``.
+
+    ``omega_default`` is ``--omega``'s default (min, max, count), or None for the time-domain
+    range scaled with the ship's draft (:func:`time_domain_frequencies`)."""
     p.add_argument("ship", help="ship file (TOML)")
+    if omega_default is None:
+        help_ = ("wave frequencies: min max count [rad/s] (default: a range the time domain's "
+                 "radiation plugin accepts, 0.01 to 1 times 4 sqrt(g/T) for the draft T, 100 "
+                 "frequencies: 0.0511 5.11 100 for T = 6 m)")
+    else:
+        help_ = ("wave frequencies: min max count [rad/s] (default "
+                 f"{' '.join(f'{v:g}' for v in omega_default)})")
     p.add_argument("--omega", type=float, nargs=3, metavar=("MIN", "MAX", "N"),
-                   default=(0.2, 2.0, 28), help="wave frequencies: min max count [rad/s]")
+                   default=omega_default, help=help_)
     p.add_argument("--stations", type=int, default=21, help="number of strips (default 21)")
     p.add_argument("--method", choices=("closefit", "lewis"), default="closefit",
                    help="2-D section method (default closefit)")
@@ -24,19 +61,27 @@ def add_common(p):
                         "motion approximation (zero speed; '_roll' adds the relative roll)")
 
 
-def frequencies(args):
+def frequencies(args, ship=None):
     """Wave frequencies from ``--omega MIN MAX N``.
 
     Parameters
     ----------
     args : argparse.Namespace
-        With ``omega`` = (min [rad/s], max [rad/s], count).
+        With ``omega`` = (min [rad/s], max [rad/s], count), or None for
+        :func:`time_domain_frequencies` of ``ship``.
+    ship : Ship, optional
+        Needed when ``args.omega`` is None.
 
     Returns
     -------
     ndarray
         Equally spaced frequencies [rad/s].
     """
+    if getattr(args, "omega", None) is None:
+        if ship is None:
+            raise InputError("needs a ship for the default frequencies", field="--omega")
+        lo, hi, n = time_domain_frequencies(ship.draft, ship.g)
+        return np.linspace(lo, hi, n)
     lo, hi, n = args.omega
     if not (0 < lo < hi) or int(n) < 1 or int(n) != n:
         raise InputError("needs 0 < MIN < MAX and an integer count", field="--omega",
@@ -113,7 +158,7 @@ def build(args, speed_list, heading_list):
     M[3:, 3:] = ship.inertia
     from mjship.hydrostatics import stiffness_matrix
     C = np.asarray(stiffness_matrix(ship), dtype=float)
-    db = model.hydrodb(frequencies(args), heading_list, speed_list, inertia_matrix=M,
+    db = model.hydrodb(frequencies(args, ship), heading_list, speed_list, inertia_matrix=M,
                        stiffness=C, n_grid=args.interpolate, diffraction=args.diffraction)
     db.attrs["ship"] = ship.name
     db.attrs["stiffness_source"] = "mjship.hydrostatics (mesh)"
@@ -124,7 +169,7 @@ def add_parser(sub):
     """Register the ``coefficients`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("coefficients", help="strip-theory added mass, damping and wave forces "
                                             "(HydroDB netCDF, Capytaine names)")
-    add_common(p)
+    add_common(p, omega_default=None)
     p.add_argument("--heading", type=float, nargs="+", default=[180.0],
                    help="wave directions [deg] (Capytaine: 180 head seas, 90 from starboard)")
     p.add_argument("--speed", type=float, nargs="+", default=[0.0], help="forward speeds [m/s]")

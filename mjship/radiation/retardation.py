@@ -400,9 +400,11 @@ def check_frequencies(omega, B, mask, p, min_points=12, edge_fraction=0.05, tail
     InputError
         When any of these limits is exceeded.
     """
+    problems = []   # (message, value) in the order of the checks
     if omega.size < min_points:
-        raise InputError(f"HydroDB has {omega.size} frequencies; K(t) needs at least {min_points}",
-                         field=field_name, value=omega.size)
+        problems.append((f"HydroDB has {omega.size} frequencies; K(t) needs at least {min_points}",
+                         omega.size))
+    lo, hi = float(omega[0]), float(omega[-1])
     for i in range(6):
         if not mask[i, i]:
             continue
@@ -414,17 +416,53 @@ def check_frequencies(omega, B, mask, p, min_points=12, edge_fraction=0.05, tail
         if total <= 0:
             continue
         if head > edge_fraction * total:
-            raise InputError(
+            problems.append((
                 f"{DOF_NAMES[i]} damping below the lowest frequency {omega[0]:.3g} rad/s would "
                 f"carry {head / total:.0%} of its integral (limit {edge_fraction:.0%}): the "
-                "database must start at lower frequencies for K(t)", field=field_name,
-                value=float(omega[0]))
+                "database must start at lower frequencies for K(t)", float(omega[0])))
+            # the head share grows at least like omega_0 (B linear to zero below it)
+            lo = min(lo, 0.5 * omega[0] * edge_fraction * total / head)
         if tail > tail_fraction * total:
-            raise InputError(
+            problems.append((
                 f"{DOF_NAMES[i]} damping above the highest frequency {omega[-1]:.3g} rad/s would "
                 f"carry {tail / total:.0%} of its integral (limit {tail_fraction:.0%}): "
-                "the database must reach higher frequencies for K(t)", field=field_name,
-                value=float(omega[-1]))
+                "the database must reach higher frequencies for K(t)", float(omega[-1])))
+            # the tail B_N omega_N / (p - 1) falls like omega_N^(1 - p); margin 1.5 (p is
+            # estimated on data that may not have reached the asymptote yet)
+            grow = (tail / (tail_fraction * total)) ** (1.0 / max(p[i, i] - 1.0, 1.0))
+            hi = max(hi, 1.5 * omega[-1] * grow)
+    if not problems:
+        return
+    msg, value = problems[0]
+    raise InputError(f"{msg}; {suggest_frequencies(omega, lo, hi, min_points)}",
+                     field=field_name, value=value)
+
+
+def suggest_frequencies(omega, lo, hi, min_points=12):
+    """The fix of a refused database: a ``mjship coefficients`` line with a frequency range.
+
+    Parameters
+    ----------
+    omega : (n,) array, the database's frequencies [rad/s].
+    lo, hi : float, lowest and highest frequency wanted [rad/s].
+    min_points : int, fewest frequencies accepted.
+
+    Returns
+    -------
+    str
+        The advice, with ``--omega MIN MAX N``: the database's resolution kept up to 200
+        frequencies, at least 100 (as the default scenario's database).
+    """
+    lo, hi = float(f"{lo:.2g}"), float(f"{hi:.2g}")
+    if omega.size > 1:
+        dw = min(float(np.min(np.diff(omega))), (hi - lo) / 99)
+    else:
+        dw = (hi - lo) / 99
+    n = max(min_points, 100, min(200, int(np.ceil((hi - lo) / dw - 1e-9)) + 1))
+    return (f"regenerate it, e.g. with mjship coefficients SHIP.toml --out FILE.nc "
+            f"--omega {lo:g} {hi:g} {n} (or Capytaine over {lo:g} to {hi:g} rad/s, "
+            f"{n} frequencies); mjship coefficients' default range is one the time domain "
+            "accepts")
 
 
 def _significant(B, A, rel=1e-3):
