@@ -10,6 +10,8 @@ an event (capsize, sinking, divergence) or a plugin raises: nothing computed is 
 """
 from __future__ import annotations
 
+import os
+import signal
 import sys
 from pathlib import Path
 
@@ -36,6 +38,56 @@ def add_parser(sub):
     p.set_defaults(func=run)
 
 
+def _folder(path, what, create):
+    """Make sure ``path``'s folder (for a file) exists and is writable before the work:
+    ``create`` makes a missing one (the default ``mjship_out/``); otherwise a missing folder is
+    an error naming the path (a typo in an explicit ``--out`` should not silently make folders).
+    """
+    from mjship.errors import InputError
+    from mjship.io.records import check_writable
+
+    folder = path.parent if str(path.parent) else Path(".")
+    if create and not folder.exists():
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise InputError(f"cannot create the folder for the {what}: "
+                             f"{exc.strerror or exc}", file=str(path), field="out",
+                             value=str(folder)) from None
+    check_writable(path, what)
+
+
+def _plots_folder(plots, create):
+    """The plots folder: an existing writable folder, or one that can be made in an existing
+    writable parent (``plot_record`` makes it)."""
+    from mjship.errors import InputError
+
+    d = Path(plots)
+    if d.exists():
+        if not d.is_dir():
+            raise InputError("the plots path is not a folder", file=str(d), field="plots")
+        if not os.access(d, os.W_OK):
+            raise InputError("the plots folder is not writable", file=str(d), field="plots")
+        return
+    _folder(d / "motions.png", "plots", create)
+
+
+def _written(fn, what, path):
+    """Call ``fn()`` (a write); an OS error becomes a one-line InputError naming ``path``."""
+    from mjship.errors import InputError
+
+    try:
+        return fn()
+    except OSError as exc:
+        raise InputError(f"cannot write the {what}: {exc.strerror or exc}",
+                         file=str(getattr(exc, "filename", None) or path)) from None
+
+
+def _exit_on_signal(signum, frame):
+    """SIGTERM after the run (plots, video): unwind like Ctrl-C, so partial files go."""
+    raise KeyboardInterrupt(signum)
+
+
 def run_members(args, scenario, out):
     """The ``--members`` batch: one record per member; returns the exit code."""
     from mjship.errors import InputError
@@ -52,7 +104,7 @@ def run_members(args, scenario, out):
                                  progress=args.progress)
     events = {}
     for path, ds in zip(paths, recs):
-        save_record(ds, path)
+        _written(lambda: save_record(ds, path), "record", path)
         events[ds.attrs["event"]] = events.get(ds.attrs["event"], 0) + 1
     hull_s = args.members * scenario.duration / max(batch.wall_time, 1e-9)
     print(f"{scenario.title or 'scenario'}: {args.members} members in {batch.wall_time:.2f} s "
@@ -63,9 +115,28 @@ def run_members(args, scenario, out):
 
 
 def run(args):
-    """Run ``mjship simulate`` with the parsed ``args``; returns the exit code (3 when the run
-    ended on divergence or another event than capsize or sinking)."""
-    from mjship.io.records import save_record as save
+    """Run ``mjship simulate`` with the parsed ``args``; returns the exit code: 0, 3 when the
+    run ended on divergence or another event than capsize or sinking, 128 + the signal number
+    (130 SIGINT, 143 SIGTERM) when interrupted, with the record so far written."""
+    old = signal.getsignal(signal.SIGTERM)
+    try:
+        signal.signal(signal.SIGTERM, _exit_on_signal)
+    except ValueError:          # not the main thread
+        old = None
+    try:
+        return _run(args)
+    except KeyboardInterrupt as exc:
+        signum = exc.args[0] if exc.args and isinstance(exc.args[0], int) else signal.SIGINT
+        print(f"mjship simulate: interrupted by {signal.Signals(signum).name}",
+              file=sys.stderr)
+        return 128 + int(signum)
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
+
+
+def _run(args):
+    from mjship.io.records import save_record
     from mjship.sim.simulation import Simulation
     from mjship.sim.scenario import Scenario
 
@@ -75,21 +146,37 @@ def run(args):
     out = Path(args.out) if args.out else outdir / "run.nc"
     plots = args.plots or (str(outdir) if default else None)
     video = args.video or (str(outdir / "run.mp4") if default and not args.no_video else None)
-    out.parent.mkdir(parents=True, exist_ok=True)
 
     scenario = Scenario.from_toml(path)
+    # every output path checked before the work; only the default folder is made
     if args.members is not None:
+        _folder(out.with_name(f"{out.stem}_m000{out.suffix}"), "records", not args.out)
         return run_members(args, scenario, out)
+    _folder(out, "record", not args.out)
+    if plots:
+        _plots_folder(plots, not args.plots)
+    if video:
+        _folder(Path(video), "video", not args.video)
+
+    def save(ds):
+        _written(lambda: save_record(ds, out), "record", out)
+
     sim = Simulation(scenario, compiled=False if args.python else None)
+    print(f"mjship simulate: started {path.name} ({scenario.duration:g} s, dt {scenario.dt:g} s)",
+          file=sys.stderr, flush=True)
     try:
-        ds = sim.run(progress=args.progress)
+        ds = sim.run(progress=args.progress, signals=True)
     except Exception:
         if sim.partial is not None:
-            save(sim.partial, out)
+            save(sim.partial)
             print(f"error during the run at t = {sim.t:.3f} s; record so far saved to {out}",
                   file=sys.stderr)
         raise
-    save(ds, out)
+    save(ds)
+    if ds.attrs["event"] == "interrupted":
+        print(f"mjship simulate: {ds.attrs['event_message']}; record so far saved to {out}",
+              file=sys.stderr)
+        return 128 + int(sim.signal)
     rt = scenario.duration / max(sim.wall_time, 1e-9)
     print(f"{scenario.title or path.name}: {ds.sizes['time']} records, {sim.t:.2f} s simulated in "
           f"{sim.wall_time:.2f} s ({rt:.0f}x real time); event: {ds.attrs['event']}"
@@ -98,11 +185,13 @@ def run(args):
     print(f"record: {out}")
     if plots:
         from mjship.plots import plot_record
-        for p in plot_record(ds, plots):
+        for p in _written(lambda: plot_record(ds, plots), "plots", plots):
             print(f"plot: {p}")
     if video:
         from mjship.render import render_record
         # the video's progress bar: shown when asked, hidden when refused, else on a terminal
         progress = False if args.no_progress else (True if args.progress else None)
-        print(f"video: {render_record(ds, video, fps=20.0, speedup=3.0, progress=progress)}")
+        v = _written(lambda: render_record(ds, video, fps=20.0, speedup=3.0, progress=progress),
+                     "video", video)
+        print(f"video: {v}")
     return 0 if ds.attrs["event"] in ("completed", "capsize", "sinking") else 3

@@ -7,7 +7,10 @@ a run cleanly. Derivation and numerics: docs/theory/equations_of_motion.md.
 """
 from __future__ import annotations
 
+import contextlib
 import math
+import signal as _signal
+import threading
 import time as _time
 
 import mujoco
@@ -103,6 +106,7 @@ class Simulation:
         self.event, self.event_time, self.event_message = "completed", None, ""
         self.partial = None
         self.wall_time = 0.0
+        self.signal = None         # the signal number that interrupted the run
         self._stateful = any(p.n_states for p in self.plugins)
         # plugins that only contribute added mass (force_free) are not called each step, and
         # those whose force is linear in the state are summed into one set of matrices
@@ -268,12 +272,31 @@ class Simulation:
             return "sinking", "G sank a full hull depth below its equilibrium"
         return None
 
-    def run(self, progress=False):
+    #: the compiled loop returns to Python about this often [s of wall time] (to see signals),
+    #: in chunks of CHUNK_MIN to CHUNK_MAX steps sized from the last chunk's speed
+    CHUNK_WALL, CHUNK_MIN, CHUNK_MAX = 0.1, 64, 1 << 22
+
+    def run(self, progress=False, signals=False):
         """Run to the scenario's duration; returns the record (xarray Dataset).
 
         A physical event (capsize, sinking, divergence) ends the run cleanly with the event in
         the record's attributes. Any other exception keeps the record so far in ``self.partial``
-        before it propagates."""
+        before it propagates (a KeyboardInterrupt too, with event "interrupted").
+
+        ``signals``: SIGINT and SIGTERM, for the run's duration (main thread only; the previous
+        handlers are restored after), end the run cleanly instead: the record is returned with
+        event "interrupted" and ``self.signal`` says which. The compiled loop comes back to
+        Python at least every ``CHUNK_WALL`` seconds to look."""
+        self.signal = None
+        with _catching(self, signals):
+            return self._run(progress)
+
+    def _interrupted(self):
+        name = _signal.Signals(self.signal).name
+        self.event, self.event_time = "interrupted", self.t
+        self.event_message = f"interrupted by {name} at t = {self.t:.6g} s"
+
+    def _run(self, progress):
         sc = self.scenario
         n_steps = int(round(sc.duration / self.dt))
         every = max(1, int(round(sc.record_dt / self.dt)))
@@ -296,6 +319,9 @@ class Simulation:
                     self.event, self.event_message = ev
                     self.event_time = self.t
                     break
+                if self.signal is not None:
+                    self._interrupted()
+                    break
                 if bar is not None and k % 500 == 499:
                     bar.update(500)
             if self.event != "diverged":
@@ -303,6 +329,11 @@ class Simulation:
                 self._record(rec, self._loads()[0])
         except Exception as exc:
             self.event, self.event_time, self.event_message = "error", self.t, repr(exc)
+            self.partial = self._dataset(rec)
+            raise
+        except KeyboardInterrupt:
+            self.event, self.event_time = "interrupted", self.t
+            self.event_message = "KeyboardInterrupt"
             self.partial = self._dataset(rec)
             raise
         finally:
@@ -346,10 +377,16 @@ class Simulation:
                     if self.event != "diverged":
                         self._record_compiled(rec, st)
                     break
-                if k == n_steps or k % every == 0:
+                recorded = k == n_steps or k % every == 0
+                if recorded:
                     self._record_compiled(rec, st)
                     if k == n_steps:
                         break
+                if self.signal is not None:
+                    self._interrupted()
+                    if not recorded:
+                        self._record_compiled(rec, st)
+                    break
                 mujoco.mj_step2(m, d)
                 if py:
                     self._acc = d.qacc[:6].copy()
@@ -363,6 +400,11 @@ class Simulation:
                     bar.update(500)
         except Exception as exc:
             self.event, self.event_time, self.event_message = "error", self.t, repr(exc)
+            self.partial = self._dataset(rec)
+            raise
+        except KeyboardInterrupt:
+            self.event, self.event_time = "interrupted", self.t
+            self.event_message = "KeyboardInterrupt"
             self.partial = self._dataset(rec)
             raise
         finally:
@@ -385,11 +427,17 @@ class Simulation:
         rec_n = np.zeros(1, np.int64)
         arrays = (rec.time[None], rec.qpos[None], rec.qvel[None], rec.force[None], rec_n)
         k, resume, done = 0, False, 0
+        # chunks: back in Python every CHUNK_WALL s or so, to see a signal's flag
+        chunk, lo, hi = self.CHUNK_MIN, self.CHUNK_MIN, self.CHUNK_MAX
         while True:
             rec_n[0] = rec.n
+            k0, w0 = k, _time.perf_counter()
             k, self.t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
-                                          resume, self.t, self.dt, k, n_steps, every, *args,
-                                          events, inside, *arrays)
+                                          resume, self.t, self.dt, k, min(n_steps, k + chunk),
+                                          every, *args, events, inside, *arrays)
+            w = _time.perf_counter() - w0
+            if k > k0 and w > 0.0:
+                chunk = min(hi, max(lo, int(self.CHUNK_WALL * (k - k0) / w)))
             rec.n = int(rec_n[0])
             resume = True
             if new:
@@ -399,11 +447,19 @@ class Simulation:
                 if self.event != "diverged":
                     self._record_compiled(rec, None)
                 break
-            self._record_compiled(rec, None)
+            # a record instant, the last step or the end of a chunk (recorded if an instant)
+            recorded = k % every == 0 or k >= n_steps
+            if recorded:
+                self._record_compiled(rec, None)
             if bar is not None and k - done >= 500:
                 bar.update(k - done)
                 done = k
             if k >= n_steps:
+                break
+            if self.signal is not None:
+                self._interrupted()
+                if not recorded:
+                    self._record_compiled(rec, None)
                 break
 
     def _record_compiled(self, rec, st):
@@ -448,6 +504,27 @@ class Simulation:
         return rec.dataset(self.eq[2], self.eq[4], attrs, self.sea)
 
 
+@contextlib.contextmanager
+def _catching(sim, enabled):
+    """SIGINT and SIGTERM set ``sim.signal`` while the block runs (when ``enabled`` and in the
+    main thread, where Python delivers signals); the previous handlers are restored after."""
+    if not enabled or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def flag(signum, frame):
+        sim.signal = signum
+
+    old = {}
+    try:
+        for s in (_signal.SIGINT, _signal.SIGTERM):
+            old[s] = _signal.signal(s, flag)
+        yield
+    finally:
+        for s, h in old.items():
+            _signal.signal(s, _signal.SIG_DFL if h is None else h)
+
+
 def _version():
     try:
         from importlib.metadata import version
@@ -456,7 +533,7 @@ def _version():
         return "unknown"
 
 
-def simulate(scenario, ship=None, progress=False, compiled=None):
+def simulate(scenario, ship=None, progress=False, compiled=None, signals=False):
     """Build and run a scenario.
 
     Parameters
@@ -469,6 +546,8 @@ def simulate(scenario, ship=None, progress=False, compiled=None):
         Show a progress bar.
     compiled : bool or None
         Use the compiled step (:mod:`mjship.sim.fast`); None: when it can.
+    signals : bool
+        SIGINT/SIGTERM end the run cleanly with event "interrupted" (see :meth:`Simulation.run`).
 
     Returns
     -------
@@ -480,4 +559,4 @@ def simulate(scenario, ship=None, progress=False, compiled=None):
     if not isinstance(scenario, Scenario):
         scenario = Scenario.from_toml(scenario)
     sim = Simulation(scenario, ship, compiled=compiled)
-    return sim.run(progress=progress), sim
+    return sim.run(progress=progress, signals=signals), sim
