@@ -155,13 +155,20 @@ class BatchSimulation:
         rec_n = arrays[-1]
         t0 = _time.perf_counter()
         k, t, resume, seen, done = 0, 0.0, False, np.zeros(self.n, bool), 0
+        # back in Python every ~CHUNK_WALL s, so that Ctrl-C is seen (a chunk's end records
+        # only at a record instant: the records do not change)
+        chunk, lo, hi = Simulation.CHUNK_MIN, Simulation.CHUNK_MIN, Simulation.CHUNK_MAX
         try:
             while True:
                 rec_n[:] = [r.n for r in recs]
                 if steppers is not None:
+                    k0, w0 = k, _time.perf_counter()
                     k, t, new = fast.advance(steppers[0], steppers[1], m._address, d._address,
-                                             resume, t, self.dt, k, n_steps, every, *args,
-                                             self.events, inside, *arrays)
+                                             resume, t, self.dt, k, min(n_steps, k + chunk),
+                                             every, *args, self.events, inside, *arrays)
+                    w = _time.perf_counter() - w0
+                    if k > k0 and w > 0.0:
+                        chunk = min(hi, max(lo, int(Simulation.CHUNK_WALL * (k - k0) / w)))
                 else:
                     k, t, new = _advance_python(m, d, resume, t, self.dt, k, n_steps, every,
                                                 args, self.events)
