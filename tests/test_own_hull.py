@@ -97,7 +97,7 @@ FAST = ["--stations", "5", "--panels", "16"]
 
 
 def _radiation(path):
-    from plugins.radiation import Radiation, _CACHE
+    from mjship.plugins.radiation import Radiation, _CACHE
 
     _CACHE.clear()
     return Radiation(Ship.from_toml(path.parent / "small.toml"), {"hydrodb": str(path)})
@@ -137,7 +137,7 @@ def test_refused_range_gives_the_coefficients_line_that_works(tmp_path):
 @pytest.fixture
 def no_slow_work(monkeypatch):
     import mjship.radiation as rad_pkg
-    from plugins.radiation import _CACHE
+    from mjship.plugins.radiation import _CACHE
 
     def slow(*a, **k):
         raise AssertionError("slow radiation work started before the parameters were checked")
@@ -157,7 +157,7 @@ def no_slow_work(monkeypatch):
     ({"speed": 2.0, "form": "convolution"}, "form"), ({"hydrodb": None}, "hydrodb")])
 def test_bad_radiation_parameters_are_refused_before_the_fit(no_slow_work, params, field):
     from mjship.assets_path import asset_root
-    from plugins.radiation import Radiation
+    from mjship.plugins.radiation import Radiation
 
     ship = Ship.from_toml(asset_root() / "ships" / "wigley.toml")
     p = {"hydrodb": str(asset_root() / "hydrodb" / "wigley_strip.nc"), **params}
