@@ -75,11 +75,15 @@ def _every5(ds, var):
 
 
 def test_reference_path_reproduces_saved_numbers(runs):
+    """The numpy path against numbers saved from it before the kernels existed. The run
+    amplifies round-off (see the module docstring: a Newton tolerance change alone moves it by
+    2.4e-6 rad), so a change of floating-point environment (BLAS build, threads, summation
+    order of a LAPACK solve) moves it by as much: the same tolerances as for the kernels."""
     ds = runs[False]
-    np.testing.assert_allclose(_every5(ds, "roll"), REF_ROLL, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(_every5(ds, "out_flooding_wing_sb_volume"), REF_V_SB, atol=1e-12)
-    np.testing.assert_allclose(_every5(ds, "out_flooding_wing_ps_volume"), REF_V_PS, atol=1e-12)
-    assert abs(float(ds.position.sel(dof="Roll").max()) - REF_MAX_ROLL) < 1e-12
+    np.testing.assert_allclose(_every5(ds, "roll"), REF_ROLL, rtol=0, atol=TOL_ROLL)
+    np.testing.assert_allclose(_every5(ds, "out_flooding_wing_sb_volume"), REF_V_SB, atol=TOL_V)
+    np.testing.assert_allclose(_every5(ds, "out_flooding_wing_ps_volume"), REF_V_PS, atol=TOL_V)
+    assert abs(float(ds.position.sel(dof="Roll").max()) - REF_MAX_ROLL) < TOL_MAX
 
 
 def test_kernels_record_matches_reference(runs):
