@@ -19,6 +19,11 @@ import os
 # 2-core machines here). Respect a user's own setting.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+# numba's compiled kernels are cached in the user's cache folder, not beside the installed
+# modules (where a later uninstall would leave __pycache__ folders that shadow a new install)
+os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(
+    os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
+    "mjship", "numba"))
 
 __version__ = "0.1.0"
 
