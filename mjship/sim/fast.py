@@ -52,6 +52,30 @@ RESYNC = 256
 # R0(9) u0(6)
 
 
+def _banded(term):
+    """The state-space update in the banded form of a vector-fitted model, or None: Phi with
+    at most its two neighbour diagonals (1x1 and 2x2 pole blocks), at most two inputs per state
+    in Ga and in Gb and at most two outputs per state in C. Returns (floats (n, 9): Phi's
+    lower, diagonal and upper entries, Ga, Gb and C's two values; ints (n, 6): their columns
+    and rows), zero-padded."""
+    Phi, Ga, Gb, C = (np.asarray(a, float) for a in (term.Phi, term.Ga, term.Gb, term.C))
+    n = Phi.shape[0]
+    if n == 0 or np.any(np.triu(Phi, 2)) or np.any(np.tril(Phi, -2)):
+        return None
+    if max((Ga != 0).sum(1).max(), (Gb != 0).sum(1).max(), (C != 0).sum(0).max()) > 2:
+        return None
+    F, I = np.zeros((n, 9)), np.zeros((n, 6), np.int64)
+    F[:, 1] = np.diag(Phi)
+    F[1:, 0] = np.diag(Phi, -1)
+    F[:-1, 2] = np.diag(Phi, 1)
+    for r in range(n):
+        for k, row in ((3, Ga[r]), (5, Gb[r]), (7, C[:, r])):
+            nz = np.flatnonzero(row)
+            F[r, k:k + nz.size] = row[nz]
+            I[r, k - 3:k - 3 + nz.size] = nz
+    return F, I
+
+
 def _csr(M):
     """(indptr, columns, values) of the non-zeros of M, row by row."""
     M = np.asarray(M, float)
@@ -148,7 +172,11 @@ class Program:
             refs = []
             for indptr, cols, vals in (upd, out):
                 refs += [self._int(indptr), self._int(cols), self._float(vals)]
-            return np.array([K_STATES, owner, x, n, self._int(refs), 0, 0, 0])
+            band = _banded(term)
+            if band is None:
+                return np.array([K_STATES, owner, x, n, self._int(refs), 0, 0, 0])
+            return np.array([K_STATES, owner, x, n, self._int(refs), 1, self._float(band[0]),
+                             self._int(band[1])])
         if isinstance(term, HarmonicLoad):
             M = np.asarray(term.M, float)
             n = M.shape[1]
@@ -188,6 +216,30 @@ def _csr_mv(ib, fb, p, c, v, nrow, z, out, sign):
         for k in range(ib[p + r], ib[p + r + 1]):
             s += fb[v + k] * z[ib[c + k]]
         out[r] = sign * s
+
+
+@njit(cache=True, fastmath={"contract"})
+def _banded_step(fb, ib, fo, io, n, x, u0, u1, xn, started, w):
+    """x <- Phi x + Ga u0 + Gb u1 and w = -C x in the banded form (see :func:`_banded`)."""
+    if started:
+        for r in range(n):
+            q, p = fo + 9 * r, io + 6 * r
+            s = fb[q + 1] * x[r]
+            if r > 0:
+                s += fb[q] * x[r - 1]
+            if r < n - 1:
+                s += fb[q + 2] * x[r + 1]
+            s += (fb[q + 3] * u0[ib[p]] + fb[q + 4] * u0[ib[p + 1]]
+                  + fb[q + 5] * u1[ib[p + 2]] + fb[q + 6] * u1[ib[p + 3]])
+            xn[r] = s
+        for r in range(n):
+            x[r] = xn[r]
+    for i in range(6):
+        w[i] = 0.0
+    for r in range(n):
+        q, p = fo + 9 * r, io + 6 * r
+        w[ib[p + 4]] -= fb[q + 7] * x[r]
+        w[ib[p + 5]] -= fb[q + 8] * x[r]
 
 
 @njit(cache=True, fastmath={"contract"})
@@ -304,6 +356,13 @@ def _member(t, dt, m, qpos, qvel, xmat, qfrc_passive, qfrc_bias, qfrc_applied, e
         elif kind == K_STATES:
             xo, n, rf = off, ib[b + 3], ib[b + 4]
             z = fb[xo:xo + n + 12]
+            if ib[b + 5] != 0:   # banded form (vector-fitted pole blocks)
+                _banded_step(fb, ib, ib[b + 6], ib[b + 7], n, z, fb[fu0:fu0 + 6], u1,
+                             fb[wk + 64:wk + 64 + n], started, w)
+                _gen_from_wrench(w, R, qf)
+                for i in range(6):
+                    forces[frow + i] += w[i]
+                continue
             if started:  # x_{n+1} = [Phi Ga Gb] [x_n; u_n; u_n+1]
                 for i in range(6):
                     z[n + i] = fb[fu0 + i]
