@@ -311,7 +311,7 @@ class Simulation:
         t0 = _time.perf_counter()
         if self.compiled:
             return self._run_compiled(rec, n_steps, every, bar, t0)
-        try:
+        with self._keeping_partial(rec, bar, t0):
             for k in range(n_steps):
                 self.step(rec if k % every == 0 else None)
                 ev = self._check_events()
@@ -327,6 +327,15 @@ class Simulation:
             if self.event != "diverged":
                 # the final instant (end of the run or the event), with its forces
                 self._record(rec, self._loads()[0])
+        return self._dataset(rec)
+
+    @contextlib.contextmanager
+    def _keeping_partial(self, rec, bar, t0):
+        """Around a step loop: an exception (or Ctrl-C) keeps the record so far in
+        ``self.partial`` with event "error" ("interrupted") before it propagates; the wall
+        time is kept and the progress bar closed in any case."""
+        try:
+            yield
         except Exception as exc:
             self.event, self.event_time, self.event_message = "error", self.t, repr(exc)
             self.partial = self._dataset(rec)
@@ -340,7 +349,6 @@ class Simulation:
             self.wall_time = _time.perf_counter() - t0
             if bar is not None:
                 bar.close()
-        return self._dataset(rec)
 
     def _run_compiled(self, rec, n_steps, every, bar, t0):
         """The step loop with the compiled kernel (see :meth:`run`; same record)."""
@@ -355,7 +363,7 @@ class Simulation:
         py_stateful = [i for i in py if self.plugins[i].n_states]
         kernel = fast.step_kernel
         steppers = None if py else fast.mujoco_steppers()
-        try:
+        with self._keeping_partial(rec, bar, t0):
             if steppers is not None:
                 self._loop_compiled(steppers, rec, n_steps, every, bar)
                 return self._dataset(rec)
@@ -398,19 +406,6 @@ class Simulation:
                 self.t += self.dt
                 if bar is not None and k % 500 == 499:
                     bar.update(500)
-        except Exception as exc:
-            self.event, self.event_time, self.event_message = "error", self.t, repr(exc)
-            self.partial = self._dataset(rec)
-            raise
-        except KeyboardInterrupt:
-            self.event, self.event_time = "interrupted", self.t
-            self.event_message = "KeyboardInterrupt"
-            self.partial = self._dataset(rec)
-            raise
-        finally:
-            self.wall_time = _time.perf_counter() - t0
-            if bar is not None:
-                bar.close()
         return self._dataset(rec)
 
     def _loop_compiled(self, steppers, rec, n_steps, every, bar):
