@@ -6,10 +6,67 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import logging
 import pkgutil
 import sys
+import warnings
 
 from mjship.errors import InputError, MeshError
+
+
+class _StderrHandler(logging.Handler):
+    """Writes each record as one line on the current ``sys.stderr`` (looked up per record, so a
+    redirected or captured stderr gets it)."""
+
+    def emit(self, record):
+        try:
+            msg = " ".join(self.format(record).split("\n"))
+            sys.stderr.write(msg + "\n")
+            sys.stderr.flush()
+        except Exception:
+            self.handleError(record)
+
+
+class _Format(logging.Formatter):
+    """``mjship COMMAND: warning: message`` (the level in lower case, like the error lines)."""
+
+    def __init__(self, command):
+        super().__init__()
+        self.prefix = f"mjship {command}" if command else "mjship"
+
+    def format(self, record):
+        return f"{self.prefix}: {record.levelname.lower()}: {record.getMessage()}"
+
+
+def setup_logging(command=None):
+    """Send the ``mjship`` loggers' warnings and errors to stderr, one line each:
+    ``mjship COMMAND: warning: ...``. Called by :func:`main`; calling it again replaces the
+    handler it installed (no duplicate lines). Library use without the command line keeps
+    Python's default handling of the ``mjship.*`` loggers.
+
+    Parameters
+    ----------
+    command : str, optional
+        The subcommand, named in each line.
+    """
+    logger = logging.getLogger("mjship")
+    for h in list(logger.handlers):
+        if isinstance(h, _StderrHandler):
+            logger.removeHandler(h)
+    handler = _StderrHandler(logging.WARNING)
+    handler.setFormatter(_Format(command))
+    logger.addHandler(handler)
+    if logger.level == logging.NOTSET or logger.level > logging.WARNING:
+        logger.setLevel(logging.WARNING)
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """``warnings.showwarning`` while a command runs: the warning as one logged line (no source
+    line); the category is named unless it is a plain UserWarning."""
+    text = " ".join(str(message).split("\n"))
+    if category is not UserWarning:
+        text = f"{category.__name__}: {text}"
+    logging.getLogger("mjship").warning("%s", text)
 
 
 def build_parser():
@@ -47,8 +104,11 @@ def main(argv=None):
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
+    setup_logging(args.command)
     try:
-        return int(args.func(args) or 0)
+        with warnings.catch_warnings():     # Python warnings of the run as one line each too
+            warnings.showwarning = _show_warning
+            return int(args.func(args) or 0)
     except (InputError, MeshError) as exc:
         print(f"mjship {args.command}: error: {exc}", file=sys.stderr)
         return 2

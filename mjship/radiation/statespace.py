@@ -10,8 +10,7 @@ entries; see docs/theory/radiation.md.
 from __future__ import annotations
 
 import functools
-
-import warnings
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +18,8 @@ import scipy.linalg
 import scipy.optimize
 
 from mjship.radiation.retardation import RadiationModel
+
+log = logging.getLogger(__name__)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -267,7 +268,7 @@ def fit_state_space(model: RadiationModel, tol=0.005, max_pairs=14, omega_max=No
     (0, omega_max]. Per significant entry the number of pole pairs grows from 1 until
     max |H_fit - H| / max |H| <= tol, then the fastest poles not needed are dropped. Entries
     that do not reach ``tol`` keep their best fit, are flagged in ``entries[..]["ok"]`` and
-    warned about.
+    logged as one warning (logger ``mjship.radiation.statespace``).
 
     Parameters
     ----------
@@ -308,8 +309,8 @@ def fit_state_space(model: RadiationModel, tol=0.005, max_pairs=14, omega_max=No
         _check_passivity(ss, w_chk, tol)
     bad = [k for k, e in entries.items() if not e["ok"]]
     if bad:
-        warnings.warn(f"radiation state space: entries {bad} did not reach the fit tolerance "
-                      f"{tol} with {max_pairs} pole pairs")
+        log.warning("radiation state space: entries %s did not reach the fit tolerance %s "
+                    "with %d pole pairs", bad, tol, max_pairs)
     return ss
 
 
@@ -367,5 +368,5 @@ def _check_passivity(ss, w_chk, tol):
     ss.min_eig = float(ev.min() / top) if top > 0 else 0.0
     ss.passive = bool(ss.min_eig >= -tol)
     if not ss.passive:
-        warnings.warn(f"radiation state space: Re H(i omega) has a negative eigenvalue "
-                      f"{ss.min_eig:.2g} (relative); the coupled model is not strictly passive")
+        log.warning("radiation state space: Re H(i omega) has a negative eigenvalue %.2g "
+                    "(relative); the coupled model is not strictly passive", ss.min_eig)
