@@ -86,6 +86,8 @@ def check_keys(table, allowed, file, prefix=""):
     InputError
         Naming the first unknown key and listing the allowed ones.
     """
+    if not isinstance(table, dict):
+        raise InputError("must be a table", file=file, field=prefix or None, value=table)
     unknown = sorted(set(table) - set(allowed))
     if unknown:
         raise InputError(f"unknown key (allowed: {', '.join(sorted(allowed)) or 'none'})",
@@ -109,6 +111,8 @@ class TableReader:
     """
 
     def __init__(self, table, file, prefix="", allowed=None):
+        if table is not None and not isinstance(table, dict):
+            raise InputError("must be a table", file=file, field=prefix or None, value=table)
         self.table, self.file, self.prefix = dict(table or {}), file, prefix
         if allowed is not None:
             check_keys(self.table, allowed, file, prefix)

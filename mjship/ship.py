@@ -51,7 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from mjship.conventions import G, RHO_SEA
-from mjship.errors import InputError
+from mjship.errors import InputError, MeshError
 from mjship.inputs import TableReader as _Reader, check_keys, parse_toml, read_text
 
 _SECTIONS = {
@@ -210,9 +210,10 @@ class Ship:
 
         app = data.get("appendages", {})
         check_keys(app, _SECTIONS["appendages"], file, "appendages")
-        ship.appendages = {k: list(app.get(k, [])) for k in ("bilge_keels", "fins")}
-        ship.compartments_raw = list(data.get("compartments", []))
-        ship.openings_raw = list(data.get("openings", []))
+        ship.appendages = {k: _tables(app.get(k, []), file, f"appendages.{k}")
+                           for k in ("bilge_keels", "fins")}
+        ship.compartments_raw = _tables(data.get("compartments", []), file, "compartments")
+        ship.openings_raw = _tables(data.get("openings", []), file, "openings")
         return ship
 
     def compartments(self):
@@ -225,6 +226,18 @@ class Ship:
         """
         from mjship.flooding.definition import parse
         return parse(self.compartments_raw, self.openings_raw, self)
+
+
+def _tables(value, file, field):
+    """An array of tables (``[[field]]``) as a list of dicts."""
+    if not isinstance(value, list):
+        raise InputError(f"must be an array of tables [[{field}]]", file=file, field=field,
+                         value=value)
+    for i, t in enumerate(value):
+        if not isinstance(t, dict):
+            raise InputError(f"must be a table (an entry of [[{field}]])", file=file,
+                             field=f"{field}[{i}]", value=t)
+    return list(value)
 
 
 def _build_hull(table, file, base_dir):
@@ -246,15 +259,24 @@ def _build_hull(table, file, base_dir):
         raise r.error("resolution", "must be a table of generator options")
     if kind == "mesh":
         fname = r.string("file", required=True)
+        if not fname.strip():
+            raise r.error("file", "must name a mesh file")
         mpath = (base_dir / fname) if not Path(fname).is_absolute() else Path(fname)
-        if not mpath.exists():
+        if not mpath.is_file():
             raise r.error("file", f"mesh file not found at {mpath}")
-        mesh = load_mesh(mpath, scale=r.number("scale", 1.0, positive=True))
+        scale = r.number("scale", 1.0, positive=True)
         origin = r.string("origin", "keel", choices=_ORIGINS)
-        check_mesh(mesh, f"{file}: hull")
+        offset = r.array("offset", (3,))
+        try:
+            mesh = load_mesh(mpath, scale=scale)
+            check_mesh(mesh, "hull mesh")
+        except InputError as exc:  # the mesh reader's own checks: name the ship file
+            raise (exc if exc.file is not None else r.error("file", exc.message)) from None
+        except MeshError as exc:
+            raise (exc if exc.file is not None else
+                   MeshError(exc.message, file=file, field=r.field("file"), value=fname)) from None
         if origin == "waterline":  # the keel (lowest point) to z = 0
             mesh.apply_translation([0.0, 0.0, -float(mesh.bounds[0][2])])
-        offset = r.array("offset", (3,))
         if offset is not None:
             mesh.apply_translation(offset)
         _check_keel(mesh, r, origin, offset)
@@ -264,6 +286,10 @@ def _build_hull(table, file, base_dir):
         L = r.number("length", required=True, positive=True)
         B = r.number("beam", required=True, positive=True)
         D = r.number("depth", required=True, positive=True)
+        for key in res:
+            if not isinstance(key, str) or not key.isidentifier():
+                raise InputError("bad generator option", file=file,
+                                 field=f"hull.resolution.{key}", value=res[key])
         try:
             if kind == "box":
                 mesh = hulls.box(L, B, D, **res)
@@ -279,10 +305,19 @@ def _build_hull(table, file, base_dir):
                         raise r.error("cb", "block coefficient must be in (0, 1]")
                     kw = {"cm": r.number("cm")} if r.has("cm") else {}
                     mesh = hulls.lewis_hull(L, B, T, D, cb, **kw, **res)
+            check_mesh(mesh, "hull")
         except TypeError as exc:  # unknown generator option
             raise r.error("resolution", f"bad generator option: {exc}") from None
+        except InputError as exc:  # a generator's own check: name the file and [hull] field
+            if exc.file is not None:
+                raise
+            key = exc.field
+            field = f"hull.resolution.{key}" if key in res else r.field(key or "type")
+            raise InputError(exc.message, file=file, field=field,
+                             value=res.get(key, table.get(key, exc.value))) from None
+        except MeshError as exc:
+            raise MeshError(exc.message, file=file, field=r.field("type"), value=kind) from None
         dims = (L, B, D)
-        check_mesh(mesh, f"{file}: hull")
     return mesh, dims, kind
 
 

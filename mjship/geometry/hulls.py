@@ -22,7 +22,14 @@ import trimesh
 from mjship.errors import InputError, MeshError
 
 
+# at most this many stations / points per section edge: beyond it a hull of millions of
+# triangles would take minutes and gigabytes to build (a typo such as n_x = 40000 for 40)
+MAX_COUNT = 2000
+
+
 def _positive(name, value):
+    if isinstance(value, (bool, str)) or not isinstance(value, (int, float, np.number)):
+        raise InputError("must be a positive finite number", field=name, value=value)
     v = float(value)
     if not np.isfinite(v) or v <= 0:
         raise InputError("must be a positive finite number", field=name, value=value)
@@ -30,8 +37,12 @@ def _positive(name, value):
 
 
 def _count(name, value, minimum):
-    if int(value) != value or int(value) < minimum:
+    if (isinstance(value, (bool, str)) or not isinstance(value, (int, float, np.number))
+            or not np.isfinite(value) or int(value) != value or int(value) < minimum):
         raise InputError(f"must be an integer >= {minimum}", field=name, value=value)
+    if int(value) > MAX_COUNT:
+        raise InputError(f"must be at most {MAX_COUNT} (a finer hull takes minutes to build and "
+                         "gigabytes to hold)", field=name, value=value)
     return int(value)
 
 

@@ -74,6 +74,28 @@ def _labels(names, given, file):
     return out
 
 
+_DOTTED = re.compile(r"[A-Za-z_]\w*(\.[A-Za-z_]\w*)*")
+
+
+def _check_plugin_name(name, file, field):
+    """A plugin name is ``"module:Class"`` (a dotted module path and an attribute name) or the
+    name of a shipped or registered plugin (:func:`mjship.sim.registry.available`)."""
+    if not isinstance(name, str) or not name:
+        raise InputError("plugin name must be a non-empty string", file=file, field=field,
+                         value=name)
+    if ":" in name:
+        mod, _, attr = name.partition(":")
+        if not _DOTTED.fullmatch(mod) or not attr.isidentifier():
+            raise InputError("a \"module:Class\" plugin name needs a dotted module path and a "
+                             "class name", file=file, field=field, value=name)
+        return
+    from mjship.sim import registry
+    known = registry.available()
+    if name not in known:
+        raise InputError(f"no such plugin (available: {', '.join(known)})", file=file,
+                         field=field, value=name)
+
+
 @dataclass(frozen=True)
 class Scenario:
     """A parsed scenario file (see the module docstring for the format).
@@ -172,6 +194,7 @@ class Scenario:
             if lab is not None and not (isinstance(lab, str) and re.fullmatch(r"\w+", lab)):
                 raise InputError("must be a word (letters, digits, _)", file=file,
                                  field=f"plugins[{i}].label", value=lab)
+            _check_plugin_name(p["name"], file, f"plugins[{i}].name")
             names.append(p["name"])
             given.append(lab)
             params.append({k: v for k, v in p.items() if k not in ("name", "label")})

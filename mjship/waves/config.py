@@ -103,17 +103,21 @@ def sea_from_config(table, file=None):
         return None
     if kind not in KEYS:
         raise InputError(f"unknown wave type (known: calm, {', '.join(KEYS)})", file=file,
-                         field="type", value=table.get("type"))
+                         field="waves.type", value=table.get("type"))
     for key in table:
         if key not in KEYS[kind]:
             raise InputError(f"unknown key for waves of type '{kind}' (known: "
-                             f"{', '.join(sorted(KEYS[kind]))})", file=file, field=key,
-                             value=table[key])
+                             f"{', '.join(sorted(KEYS[kind]))})", file=file,
+                             field=f"waves.{key}", value=table[key])
     try:
         return _build(kind, table, file)
     except InputError as exc:
         if exc.file is None and file is not None:
-            raise InputError(str(exc), file=file) from exc
+            # an error of the spectrum, spreading or sea code: name the file and [waves] field
+            field = exc.field or "type"
+            if not field.startswith("waves."):
+                field = f"waves.{field}"
+            raise InputError(exc.message, file=str(file), field=field, value=exc.value) from exc
         raise
 
 
@@ -225,7 +229,16 @@ def _table_spectrum(r, file):
         if not path.is_file():
             raise InputError("spectrum table not found", file=r.file,
                              field=r.field("table_file"), value=str(path))
-        data = np.loadtxt(path, delimiter=",", comments="#", ndmin=2)
+        try:
+            data = np.loadtxt(path, delimiter=",", comments="#", ndmin=2)
+        except (ValueError, OSError, UnicodeDecodeError) as exc:
+            raise InputError(f"spectrum table {path} is not CSV rows of two numbers "
+                             f"(omega, S): {exc}", file=r.file, field=r.field("table_file"),
+                             value=r.table["table_file"]) from None
+        if data.ndim != 2 or data.shape[1] != 2:
+            raise InputError(f"spectrum table {path} must have two columns (omega, S), it has "
+                             f"{data.shape[1] if data.ndim == 2 else 0}", file=r.file,
+                             field=r.field("table_file"), value=r.table["table_file"])
         return TabulatedSpectrum(data[:, 0], data[:, 1], file=str(path))
     if not r.has("table_omega") or not r.has("table_s"):
         raise InputError("spectrum = 'table' needs table_file or table_omega + table_s",
