@@ -5,6 +5,7 @@ command touches no shared file."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import logging
 import pkgutil
@@ -38,11 +39,12 @@ class _Format(logging.Formatter):
         return f"{self.prefix}: {record.levelname.lower()}: {record.getMessage()}"
 
 
-def setup_logging(command=None):
-    """Send the ``mjship`` loggers' warnings and errors to stderr, one line each:
-    ``mjship COMMAND: warning: ...``. Called by :func:`main`; calling it again replaces the
-    handler it installed (no duplicate lines). Library use without the command line keeps
-    Python's default handling of the ``mjship.*`` loggers.
+@contextlib.contextmanager
+def command_logging(command=None):
+    """While the block runs, the ``mjship`` loggers' warnings and errors and Python's warnings
+    go to stderr one line each, ``mjship COMMAND: warning: ...`` (like the error lines); on exit
+    the handler, the logger's level and ``warnings.showwarning`` are as before, so library use
+    after :func:`main` in the same process is unchanged.
 
     Parameters
     ----------
@@ -50,14 +52,19 @@ def setup_logging(command=None):
         The subcommand, named in each line.
     """
     logger = logging.getLogger("mjship")
-    for h in list(logger.handlers):
-        if isinstance(h, _StderrHandler):
-            logger.removeHandler(h)
     handler = _StderrHandler(logging.WARNING)
     handler.setFormatter(_Format(command))
+    level = logger.level
     logger.addHandler(handler)
-    if logger.level == logging.NOTSET or logger.level > logging.WARNING:
+    if level == logging.NOTSET or level > logging.WARNING:
         logger.setLevel(logging.WARNING)
+    try:
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):
@@ -104,10 +111,8 @@ def main(argv=None):
     if not getattr(args, "func", None):
         parser.print_help()
         return 2
-    setup_logging(args.command)
     try:
-        with warnings.catch_warnings():     # Python warnings of the run as one line each too
-            warnings.showwarning = _show_warning
+        with command_logging(args.command):
             return int(args.func(args) or 0)
     except (InputError, MeshError) as exc:
         print(f"mjship {args.command}: error: {exc}", file=sys.stderr)

@@ -211,10 +211,10 @@ def test_python_warnings_of_a_command_are_one_line(monkeypatch, capsys):
 
 
 def test_library_warnings_are_one_line_on_stderr_through_the_cli(capsys):
-    from mjship.cli import setup_logging
+    from mjship.cli import command_logging
 
-    setup_logging("simulate")
-    setup_logging("simulate")           # again: no second handler
-    logging.getLogger("mjship.radiation.statespace").warning("radiation state space: %s", "x")
-    err = capsys.readouterr().err
-    assert err == "mjship simulate: warning: radiation state space: x\n"
+    log = logging.getLogger("mjship.radiation.statespace")
+    with command_logging("simulate"):
+        log.warning("radiation state space: %s", "x")
+    assert capsys.readouterr().err == "mjship simulate: warning: radiation state space: x\n"
+    assert not any(type(h).__name__ == "_StderrHandler" for h in logging.getLogger("mjship").handlers)
