@@ -164,7 +164,7 @@ class TableReader:
             raise self.error(key, "must not be negative")
         return v
 
-    def integer(self, key, default=None, minimum=None, required=False):
+    def integer(self, key, default=None, minimum=None, required=False, maximum=None):
         """An integer (a float with an integral value, e.g. ``2.0``, is not accepted).
 
         Parameters
@@ -177,6 +177,8 @@ class TableReader:
             Reject smaller values.
         required : bool
             Required even with a default.
+        maximum : int, optional
+            Reject larger values.
 
         Returns
         -------
@@ -190,6 +192,8 @@ class TableReader:
         v = int(v)
         if minimum is not None and v < minimum:
             raise self.error(key, f"must be >= {minimum}")
+        if maximum is not None and v > maximum:
+            raise self.error(key, f"must be <= {maximum}")
         return v
 
     def string(self, key, default=None, choices=None, required=False):

@@ -75,6 +75,8 @@ _ORIGINS = ("keel", "waterline")
 # a mesh whose lowest point is further below z = 0 than this fraction of its height is not in the
 # hull frame (keel at z = 0)
 _KEEL_TOL = 1e-3
+# a radius of gyration under this fraction of the hull's extent about that axis is refused
+_MIN_GYRADIUS = 1e-3
 
 
 @dataclass
@@ -409,6 +411,12 @@ def _check_inertia(inertia, mass, dims, r, key):
     k = np.sqrt(np.diag(inertia) / mass)
     extent = np.array([math.hypot(dims[1], dims[2]), math.hypot(dims[0], dims[2]),
                        math.hypot(dims[0], dims[1])])
+    small = np.nonzero(k < _MIN_GYRADIUS * extent)[0]
+    if small.size:
+        i = int(small[0])
+        raise r.error(key, f"radius of gyration about {'xyz'[i]} ({k[i]:.3g} m) is under "
+                      f"{_MIN_GYRADIUS:g} of the hull's extent ({extent[i]:.3f} m): no hull's "
+                      "mass is that concentrated (and the motions would need dt ~ 0)")
     bad = np.nonzero(k > extent)[0]
     if bad.size:
         i = int(bad[0])

@@ -115,15 +115,27 @@ def _paths(obj, out=None):
     return out
 
 
-def mutate(draw, d, n_max=3, where=None):
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def mutate(draw, d, n_max=3, where=None, soft=None):
     """Apply 1..n_max random mutations to ``d`` (in place); ``where`` restricts them to the
-    value of one top-level key (when present)."""
+    value of one top-level key (when present). ``soft`` mutations (drawn when None) only scale
+    numbers (extreme and non-finite values of the right type), so that more files read and run."""
+    if soft is None:
+        soft = draw(st.integers(0, 2)) == 0
     for _ in range(draw(st.integers(1, n_max))):
         root = d
         if where is not None and isinstance(d.get(where), (dict, list)) and d[where]:
             root = d[where]
         paths = _paths(root) if root else []
-        op = draw(st.sampled_from(["delete", "bad", "bad", "scale", "unknown", "empty", "wrap"]))
+        if soft:
+            paths = [(c, k) for c, k in paths if _is_number(c[k])]
+            if not paths:
+                continue
+        op = "scale" if soft else draw(st.sampled_from(
+            ["delete", "bad", "bad", "scale", "unknown", "empty", "wrap"]))
         if not paths or op == "unknown":
             target = root if isinstance(root, dict) else d
             if paths and draw(st.booleans()):
@@ -163,6 +175,9 @@ def _check_error(exc, file):
         # a file the input names (the scenario's ship file, a spectrum table, a wave record):
         # the message names that file
         assert exc.file in msg, msg
+        return
+    if exc.file == "<fuzz scenario>" and exc.field == "dt":
+        # the fuzz test's own scenario: a time step too long for the fuzzed ship's motions
         return
     assert file in msg, f"the message does not name the file {file}: {msg}"
     if isinstance(exc, InputError):
@@ -405,8 +420,13 @@ def _run_scenario_text(text, file, ship=None):
 
 @st.composite
 def scenario_texts(draw):
-    d = mutate(draw, copy.deepcopy(BASE_SCENARIO), where=draw(st.sampled_from(
-        [None, "initial", "limits"])))
+    d = copy.deepcopy(BASE_SCENARIO)
+    if draw(st.integers(0, 3)) == 0:  # a violent start: capsize or divergence, not an exception
+        d["initial"]["heel_deg"] = draw(st.sampled_from([89.0, 120.0, 179.0, -170.0, 1e6]))
+        d["initial"]["velocity"] = [draw(st.sampled_from([0.0, 10.0, -1e3, 1e6, 1e150]))
+                                    for _ in range(6)]
+        d["speed"] = draw(st.sampled_from([0.0, 30.0, -1e4, 1e200]))
+    d = mutate(draw, d, where=draw(st.sampled_from([None, "initial", "limits"])))
     return dumps(d)
 
 

@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mjship.errors import InputError
+from mjship.errors import InputError, MeshError
 from mjship.flooding import air as _air
 from mjship.flooding.compartments import (Compartment, CompartmentSet, check_compartments,
                                           winding_number)
@@ -155,11 +155,21 @@ def _compartment(raw, i, file, base):
     else:
         from mjship.geometry.mesh import check_mesh, load_mesh
         f = raw["mesh"]
+        if not isinstance(f, str) or not f.strip():
+            raise _err("must name a mesh file", file, f"{pre}.mesh", f)
         path = Path(f) if Path(f).is_absolute() else Path(base) / f
-        if not path.exists():
+        if not path.is_file():
             raise _err(f"mesh file not found at {path}", file, f"{pre}.mesh", f)
-        mesh = load_mesh(path, scale=_num(raw, "scale", file, pre, 1.0, positive=True))
-        check_mesh(mesh, f"{file}: compartment {name}")
+        scale = _num(raw, "scale", file, pre, 1.0, positive=True)
+        try:
+            mesh = load_mesh(path, scale=scale)
+            check_mesh(mesh, f"compartment {name}")
+        except InputError as exc:  # the mesh reader's own checks: name the ship file
+            raise (exc if exc.file is not None else
+                   _err(exc.message, file, f"{pre}.mesh", f)) from None
+        except MeshError as exc:
+            raise (exc if exc.file is not None else
+                   MeshError(exc.message, file=file, field=f"{pre}.mesh", value=f)) from None
         c = Compartment(name, np.asarray(mesh.triangles, float), **kw)
     v0 = _num(raw, "initial_volume", file, pre, 0.0, nonnegative=True)
     if v0 > c.capacity:

@@ -45,6 +45,9 @@ from mjship.inputs import TableReader, check_keys, parse_toml, read_text
 
 _KEYS = {"ship", "duration", "dt", "record_dt", "title", "initial", "waves", "plugins", "limits",
          "speed"}
+# bounds on a run's size: more steps take days, more recorded instants gigabytes of memory
+MAX_STEPS = 1e9
+MAX_RECORDS = 1e7
 _INITIAL = {"heel_deg", "pitch_deg", "yaw_deg", "heave", "surge", "sway", "velocity"}
 _LIMITS = {"capsize_roll_deg", "max_pitch_deg", "max_speed"}
 
@@ -161,6 +164,15 @@ class Scenario:
         if record_dt < dt * (1 - 1e-9):
             raise InputError(f"must be at least dt = {dt}", file=file, field="record_dt",
                              value=record_dt)
+        n_steps = duration / dt
+        if not n_steps <= MAX_STEPS:
+            raise InputError(f"the run would take {n_steps:.3g} time steps of dt = {dt} s, over "
+                             f"{MAX_STEPS:.0e}: shorten it or lengthen dt", file=file,
+                             field="duration", value=duration)
+        if not duration / record_dt <= MAX_RECORDS:
+            raise InputError(f"the run would record {duration / record_dt:.3g} instants, over "
+                             f"{MAX_RECORDS:.0e} (gigabytes of memory): lengthen record_dt",
+                             file=file, field="record_dt", value=record_dt)
 
         ini = d.get("initial", {})
         check_keys(ini, _INITIAL, file, "initial")

@@ -23,6 +23,7 @@ Unknown keys raise InputError naming the key. Values are type-checked
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +46,11 @@ KEYS = {
                            "table_omega", "table_s"},
     "record": COMMON | {"file", "x", "y"},
 }
+
+
+# finite numbers of the [waves] table (other than seed) beyond these magnitudes overflow the
+# spectra and the dispersion relation
+_TINY, _HUGE = 1e-12, 1e12
 
 
 def _reader(table, file):
@@ -109,8 +115,16 @@ def sea_from_config(table, file=None):
             raise InputError(f"unknown key for waves of type '{kind}' (known: "
                              f"{', '.join(sorted(KEYS[kind]))})", file=file,
                              field=f"waves.{key}", value=table[key])
+    for key, v in table.items():
+        if (key != "seed" and isinstance(v, (int, float)) and not isinstance(v, bool)
+                and math.isfinite(v) and v != 0 and not _TINY <= abs(v) <= _HUGE):
+            raise InputError(f"out of the range the wave model computes in ({_TINY:g} to "
+                             f"{_HUGE:g} in magnitude)", file=file, field=f"waves.{key}", value=v)
     try:
         return _build(kind, table, file)
+    except (OverflowError, ZeroDivisionError, FloatingPointError) as exc:
+        raise InputError(f"the wave model cannot compute these values ({exc})", file=file,
+                         field="waves", value=None) from None
     except InputError as exc:
         if exc.file is None and file is not None:
             # an error of the spectrum, spreading or sea code: name the file and [waves] field
@@ -201,7 +215,8 @@ def _irregular(r, file, beta, common, info):
                              sigma_b=r.number("sigma_b", 0.09, positive=True),
                              g=common["g"])
     rng = np.random.default_rng(r.integer("seed", 1, minimum=0))
-    n = r.integer("n_components", 200, minimum=1)
+    # more components than this hold gigabytes and make each step take seconds
+    n = r.integer("n_components", 200, minimum=1, maximum=100_000)
     omega, amp = discretise(spec, n, r.string("discretisation", "equal_energy"), rng,
                             _opt(r, "omega_min", positive=True),
                             _opt(r, "omega_max", positive=True))
