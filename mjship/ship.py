@@ -403,6 +403,9 @@ def _load(table, mesh, dims, rho, g, file):
 def _check_inertia(inertia, mass, dims, r, key):
     """Physical admissibility: positive principal moments obeying the triangle inequality
     (I1 + I2 >= I3 for any rigid body) and radii of gyration smaller than the hull's extent."""
+    if not np.all(np.isfinite(inertia)):
+        raise r.error(key, f"the inertia tensor overflows (mass {mass:.6g} kg): the radii of "
+                      "gyration or moments are far too large")
     w = np.linalg.eigvalsh(inertia)
     if np.any(w <= 0):
         raise r.error(key, "principal moments of inertia must be positive")

@@ -37,7 +37,7 @@ SHIPS = ROOT / "assets" / "ships"
 SCENARIOS = ROOT / "assets" / "scenarios"
 
 # examples per test function (the total is asserted below)
-N_SHIP, N_MESH, N_SCENARIO, N_PLUGINS, N_WAVES, N_FLOODING, N_RAW = 200, 120, 200, 200, 150, 150, 60
+N_SHIP, N_MESH, N_SCENARIO, N_PLUGINS, N_WAVES, N_FLOODING, N_RAW = 300, 150, 300, 300, 250, 250, 100
 TOTAL = N_SHIP + N_MESH + N_SCENARIO + N_PLUGINS + N_WAVES + N_FLOODING + N_RAW
 COUNT = {}
 OUTCOMES = {}  # 'ok' (read and ran) / 'error' (an input error), for information
