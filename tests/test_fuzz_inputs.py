@@ -493,9 +493,6 @@ def test_fuzz_plugin_tables():
     assert COUNT["plugins"] >= N_PLUGINS
 
 
-@pytest.mark.xfail(reason="mjship.sim.registry.find returns any attribute of a 'module:Class' "
-                          "name without checking it is a Plugin subclass (registry.py)",
-                   strict=False)
 @pytest.mark.parametrize("name", NOT_PLUGINS)
 def test_not_a_plugin_class(name):
     d = copy.deepcopy(BASE_SCENARIO)

@@ -53,6 +53,16 @@ def _import_beside(module, folder):
     return importlib.import_module(module)
 
 
+def _checked(cls, name, file, field):
+    """``cls`` when it is a plugin class (a subclass of :class:`mjship.sim.plugin.Plugin`)."""
+    from mjship.sim.plugin import Plugin
+
+    if not (isinstance(cls, type) and issubclass(cls, Plugin)):
+        raise InputError("is not a plugin class (a subclass of mjship.Plugin)", file=file,
+                         field=field, value=name)
+    return cls
+
+
 def find(name, file=None, field="plugins.name"):
     """The plugin class for a scenario's plugin name.
 
@@ -74,12 +84,13 @@ def find(name, file=None, field="plugins.name"):
         if file and not str(file).startswith("<"):
             folder = Path(file).resolve().parent
         try:
-            return getattr(_import_beside(mod, folder), attr)
+            cls = getattr(_import_beside(mod, folder), attr)
         except (ImportError, AttributeError) as exc:
             raise InputError(f"cannot load plugin: {exc}", file=file, field=field,
                              value=name) from None
+        return _checked(cls, name, file, field)
     if name in _entry_points():
-        return _entry_points()[name].load()
+        return _checked(_entry_points()[name].load(), name, file, field)
     try:
         module = importlib.import_module(f"mjship.plugins.{name}")
     except ModuleNotFoundError as exc:

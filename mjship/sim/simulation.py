@@ -12,6 +12,7 @@ import math
 import signal as _signal
 import threading
 import time as _time
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -64,6 +65,9 @@ class Simulation:
         (:mod:`mjship.sim.fast`); None chooses it when numba is there and a plugin can."""
         from mjship.ship import Ship
 
+        if ship is None and not Path(scenario.ship_path).is_file():
+            raise InputError("no such ship file", file=scenario.file, field="ship",
+                             value=scenario.ship_path)
         self.ship = ship if ship is not None else Ship.from_toml(scenario.ship_path)
         self.dt = scenario.dt
         self.sea = None
