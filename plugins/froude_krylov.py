@@ -94,7 +94,7 @@ class FroudeKrylov(WaveExcitation):
         self._xy0 = np.zeros((n, 2))
         self._eta0 = np.zeros(n)
         self._fast = None
-        self.error_bound = np.zeros(2)      # bounds on |dF|, |dM| of the last "fast" step
+        self.error_bound = np.zeros(6)      # bounds on |dF_l|, |dM_l| of the last "fast" step
         if sea is not None and self.evaluation in ("fast", "fast64"):
             from mjship.geometry.clip import _kernels
             kern = _kernels()
@@ -117,31 +117,46 @@ class FroudeKrylov(WaveExcitation):
                     self._setup32(sea, finite, dp)
 
     def _setup32(self, sea, finite, dp):
-        """float32 tables and the error bounds of the single-precision sums (``_bounds``)."""
-        f32 = lambda a: np.ascontiguousarray(a, np.float32)       # noqa: E731
+        """float32 tables (padded with zero-amplitude components to a multiple of 8) and the
+        error bounds of the single-precision sums (``_bounds``)."""
         kx, ky, amp, k, q, coef = self._comp[:6]
         s = self.surface
         n, nc = s.vertices.shape[0], kx.size
-        self._t32 = (f32(kx), f32(ky), amp, f32(amp), f32(k), f32(q), f32(coef))
-        self._rnorm = np.ascontiguousarray(np.linalg.norm(s.vertices, axis=1))
+        npd = -(-nc // 8) * 8
+
+        def pad(a, dtype):
+            out = np.zeros(npd, dtype)
+            out[:nc] = a
+            return out
+        self._t32 = (pad(kx, np.float64), pad(ky, np.float64), None, amp,
+                     pad(amp, np.float32), pad(k, np.float32), pad(q, np.float32),
+                     pad(coef, np.float32))
         self._area = np.ascontiguousarray(np.linalg.norm(np.asarray(s._s), axis=1))
+        nrm = np.asarray(s._s) / self._area[:, None]
+        self._nrm = np.ascontiguousarray(np.abs(nrm))
+        w = np.cross(s.vertices[np.asarray(s.faces)], nrm[:, None, :])    # (m, 3, 3) levers
+        self._lev = np.ascontiguousarray(np.abs(w).max(axis=1))
         self._d_eta1, self._d_p1 = self._bounds(sea, finite, dp)
-        self._work32 = (np.zeros(n, bool), np.zeros(n, bool), np.zeros(nc, np.float32),
-                        np.zeros(nc, np.float32), np.zeros(nc, np.float32), np.zeros(n),
+        self.error_bound = np.zeros(6)
+        self._work32 = (np.zeros(n, bool), np.zeros(n, bool), np.zeros(npd, np.float32),
+                        np.zeros(npd, np.float32), np.zeros(npd), np.zeros(n),
                         self.error_bound)
 
     def _bounds(self, sea, finite, dp):
         """Proven bounds (ramp factor 1) on the float32 elevation's and dynamic pressure's error
-        at a vertex (mjship.geometry._kernels.fk_wrench32), u = 2^-24, n_c components:
+        at a vertex (mjship.geometry._kernels.fk_wrench32), u = 2^-24, n_c components padded to
+        n_p (a multiple of 8):
 
-        * phase theta_j = kx_j dx + ky_j dy + c0_j, dx, dy from G (|dx, dy| <= rho = max |r -
-          r_G| over the hull), c0_j in [-pi, pi]: |theta_j| <= T_j = k_j rho + pi; the roundings
-          of kx, ky, dx, dy, c0 to float32 and of the three operations give |d theta_j| <=
-          u (2.01 k_j rho + pi + 3 T_j) (|kx dx| + |ky dy| <= k rho by Cauchy-Schwarz);
-        * cosine: e_j = |d theta_j| + COS32_ERR(T_j + |d theta_j|) (cos is 1-Lipschitz);
-        * elevation: the float32 dot product of n_c terms (amplitudes rounded, any order)
-          errs by <= gamma sum |a_j c_j|, gamma = (n_c + 1) u / (1 - (n_c + 1) u) [Higham 3.1],
-          so d_eta <= sum a_j (e_j + u (1 + e_j)) + gamma sum a_j (1 + e_j) (1 + u), plus
+        * phase: formed and reduced to [-pi, pi] in float64 (kernel docstring), then rounded
+          to float32: |d theta_j| <= u pi + 1e-9, the 1e-9 covering the float64 roundings
+          against the reference's own float64 phase (each <= 2^-53 of arguments below 1e6 rad:
+          |c_j|, k_j |x_G| < 1e6, i.e. t < ~1.5e5 s in the shortest waves);
+        * cosine: e_j = |d theta_j| + COS32R_ERR (1-Lipschitz; mjship.waves._kernels);
+        * elevation: the float32 dot product of n_p terms in eight fixed partial sums
+          (``_dot32x8``: every term through <= n_p / 8 + 3 roundings, products included) errs
+          by <= gamma sum |a_j c_j|, gamma = gamma_{n_p/8+3} = m u / (1 - m u) [Higham 2002,
+          Lemma 3.1 and eq. 4.3, summation trees], the rounded amplitudes by u a_j |c_j|, so
+          d_eta <= sum a_j (e_j + u (1 + e_j)) + gamma sum a_j (1 + e_j) (1 + u), plus
           1e-15 sum a_j for the float64 steps;
         * depth factor f_j = e^{k_j z'} (+ q_j e^{-k_j z'} at finite depth), z' the mapped
           depth (<= zmax = 0 with Wheeler / vertical stretching, <= sum a + d_eta with none), so
@@ -160,14 +175,12 @@ class FroudeKrylov(WaveExcitation):
           G_j, plus 1e-9 rho g for the float64 sum p = r p_dyn - rho g z.
 
         Returns (d_eta [m], d_p [Pa]) at ramp factor 1; both scale with the ramp factor."""
-        from mjship.waves._kernels import COS32_ERR, EXP32_ERR, U32 as u
+        from mjship.waves._kernels import COS32R_ERR, EXP32_ERR, U32 as u
         kx, ky, amp, k, q, coef = self._comp[:6]
-        nc = k.size
-        rho_max = float(self._rnorm.max())
-        T = k * rho_max + np.pi
-        dth = u * (2.01 * k * rho_max + np.pi + 3.0 * T)
-        e = dth + np.array([COS32_ERR(x) for x in T + dth])
-        gam = (nc + 1) * u / (1.0 - (nc + 1) * u)
+        m_round = -(-k.size // 8) + 3
+        dth = u * np.pi * (1.0 + 1e-15) + 1e-9
+        e = np.full(k.size, dth + COS32R_ERR)
+        gam = m_round * u / (1.0 - m_round * u)
         a_sum = float(np.sum(amp))
         d_eta = float(np.sum(amp * (e + u * (1 + e))) + gam * np.sum(amp * (1 + e)) * (1 + u)
                       + 1e-15 * a_sum)
@@ -257,10 +270,11 @@ class FroudeKrylov(WaveExcitation):
         pos = np.ascontiguousarray(state.pos, float)
         if self.evaluation == "fast":
             w = self._work32
-            return self._fast(s.vertices, s.faces, s._s, self._area, self._rnorm, R, pos,
-                              float(t), float(sea.ramp_factor(t)), kx, ky, c, *self._t32,
-                              finite, stretch, depth, self.rho * self.g, self._a_sum,
-                              self._edge, self._s_t, self._s_x, self._d_eta1, self._d_p1,
+            kxp, kyp, _, amp64, amp32, k32, q32, coef32 = self._t32
+            return self._fast(s.vertices, s.faces, s._s, self._area, self._nrm, self._lev, R,
+                              pos, float(t), float(sea.ramp_factor(t)), kxp, kyp, c, amp64, amp32,
+                              k32, q32, coef32, finite, stretch, depth, self.rho * self.g,
+                              self._a_sum, self._edge, self._s_t, self._s_x, self._d_eta1, self._d_p1,
                               self._t0, self._r0, self._xy0, self._eta0, *w)
         return self._fast(s.vertices, s.faces, s._s, R, pos, float(t),
                           float(sea.ramp_factor(t)), kx, ky, c, amp, k, q, coef, finite,

@@ -54,21 +54,44 @@ def _poses(fast, exact, st, n=150):
 def test_fast32_wrench_within_its_bound_in_steep_waves(case, stretching):
     """evaluation "fast" (float32 sea sums): the wrench within 0.5 % of the exact one per DOF
     over a steep irregular sea (Hs 0.3 m on the 3 m pontoon, 100 components, roll 0.3 rad),
-    and the proven bound (fk_wrench32 / FroudeKrylov._bounds) at least the measured error at
-    every step (plus 1e-12 of the wrench for the float64 steps' own round-off)."""
+    the proven bound of each earth component (fk_wrench32 / FroudeKrylov._bounds) at least the
+    measured error at every step (plus 1e-12 of the wrench for the float64 steps' own
+    round-off), and the bound itself within 0.5 % of each DOF's largest |F| / |M| (measured
+    error ~5e-7; bound <= 0.30 % (Mz), <= 0.12 % (My), <= 0.05 % the others)."""
     waves = dict(WAVES, stretching=stretching)
     _, sim, fast = _sim(case, "fast", waves=waves)
     _, _, exact = _sim(case, "exact", waves=waves)
     if fast._fast is None:
         pytest.skip("compiled kernels unavailable")
     F, E, B = _poses(fast, exact, sim.state())
+    assert B.shape == F.shape
     dF = np.abs(F - E)
     Emax = np.abs(E).max(axis=0)
     assert np.all(dF.max(axis=0) <= 0.005 * Emax), dF.max(axis=0) / Emax    # measured ~5e-7
     tol = 1e-12 * Emax.max()
-    assert np.all(dF[:, :3] <= B[:, :1] + tol), (dF[:, :3] - B[:, :1]).max()
-    assert np.all(dF[:, 3:] <= B[:, 1:] + tol), (dF[:, 3:] - B[:, 1:]).max()
-    assert np.all(B[:, 0].max() <= 0.005 * Emax[:3]), B[:, 0].max() / Emax[:3]  # forces
+    assert np.all(dF <= B + tol), (dF - B).max(axis=0)
+    assert np.all(B.max(axis=0) <= 0.005 * Emax), B.max(axis=0) / Emax       # every DOF
+
+
+def test_fast32_cosine_and_sum_bounds():
+    """The reduced-argument float32 cosine within COS32R_ERR of cos over [-pi, pi], and the
+    vectorised fixed-order dot product bit for bit its scalar reference (so the summation
+    bound gamma_{n/8+3} of its order holds)."""
+    from mjship.geometry._kernels import _dot32x8_ref, dot32x8
+    from mjship.waves._kernels import COS32R_ERR, vcos32r
+    x = np.linspace(-np.pi, np.pi, 1_000_001).astype(np.float32)
+    out = np.empty_like(x)
+    vcos32r(x, out)
+    assert np.abs(out.astype(float) - np.cos(x.astype(float))).max() <= COS32R_ERR
+    rng = np.random.default_rng(1)
+    for n in (0, 8, 104, 4096):
+        a = rng.standard_normal(n).astype(np.float32)
+        b = rng.standard_normal(n).astype(np.float32)
+        assert dot32x8(a, b, n) == _dot32x8_ref(a, b, n)
+        m = n // 8 + 3
+        exact = float(np.dot(a.astype(float), b.astype(float)))
+        gam = m * 2.0 ** -24 / (1 - m * 2.0 ** -24)
+        assert abs(dot32x8(a, b, n) - exact) <= gam * float(np.abs(a.astype(float) * b).sum())
 
 
 @pytest.mark.parametrize("stretching", ["wheeler", "none"])

@@ -8,7 +8,9 @@ Compiled once and cached on disk (cache=True). See docs/theory/hydrostatics.md.
 from __future__ import annotations
 
 import numpy as np
-from numba import float64, intp, njit, void
+from llvmlite import ir
+from numba import float64, intp, njit, types, void
+from numba.extending import intrinsic
 
 _F1 = float64[:]            # any layout
 _F1C = float64[::1]
@@ -359,48 +361,125 @@ def fk_wrench(r, faces, S, R, pos, t, ramp, kx, ky, c, amp, k, q, coef, finite, 
 
 # -- single-precision variant with a proven error bound (evaluation "fast") --
 
-from mjship.waves._kernels import fcos32, fexp32  # noqa: E402
+from mjship.waves._kernels import fcos32r, fexp32  # noqa: E402
 
 
-@njit(fastmath=True, cache=True, nogil=True, boundscheck=False)
-def _dot32(a, b, n):
-    """sum_j a_j b_j in float32, any order (reassociated: vectorised); |error| <= n u sum|a_j b_j|
-    with u = 2^-24 (the bound of any summation order, Higham, Accuracy and Stability, 4.2, plus
-    the products' rounding)."""
-    s = np.float32(0.0)
-    for j in range(n):
-        s += a[j] * b[j]
-    return s
+@njit(cache=True, nogil=True, boundscheck=False)
+def _dot32x8_ref(a, b, n):
+    """sum_j a_j b_j in float32 (n a multiple of 8) in a fixed order: eight partial sums
+    s_l = sum_i a_{8i+l} b_{8i+l} (recursive, from 0), then ((s0+s1)+(s2+s3))+((s4+s5)+(s6+s7)).
+    Every term passes through its product's rounding and at most n/8 - 1 + 3 additions, so the
+    summation-tree bound (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed. 2002,
+    Lemma 3.1 and eq. 4.3) gives |error| <= gamma_{n/8+3} sum |a_j b_j|, gamma_m = m u / (1 - m
+    u), u = 2^-24, against ~gamma_n for an unknown order (reassociated, fastmath). The scalar
+    reference of :func:`_dot32x8` (which numba does not vectorise without reassociation)."""
+    s = np.zeros(8, np.float32)
+    for j in range(0, n, 8):
+        for lane in range(8):
+            s[lane] += a[j + lane] * b[j + lane]
+    return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))
+
+
+@intrinsic
+def _dot32x8(typingctx, a, b, n):
+    """:func:`_dot32x8_ref` as one <8 x float> accumulator in LLVM IR: the same operations in
+    the same order (fmul, then fadd, lane by lane; no fast-math flags, so no reassociation and
+    no contraction), hence bit for bit the same result and the same bound, vectorised. a, b
+    C-contiguous float32 arrays of at least n elements, n a multiple of 8."""
+    ok = all(isinstance(x, types.Array) and x.dtype == types.float32 and x.ndim == 1
+             and x.layout == "C" for x in (a, b)) and isinstance(n, types.Integer)
+    if not ok:
+        return None
+
+    def codegen(context, builder, sig, args):
+        fl = ir.FloatType()
+        vec = ir.VectorType(fl, 8)
+        i64 = ir.IntType(64)
+        pa = builder.bitcast(context.make_array(sig.args[0])(context, builder, args[0]).data,
+                             vec.as_pointer())
+        pb = builder.bitcast(context.make_array(sig.args[1])(context, builder, args[1]).data,
+                             vec.as_pointer())
+        nblk = builder.sdiv(builder.sext(args[2], i64) if args[2].type.width < 64
+                            else args[2], ir.Constant(i64, 8))
+        zero = ir.Constant(vec, [0.0] * 8)
+        entry = builder.basic_block
+        loop = builder.append_basic_block("dot8_loop")
+        done = builder.append_basic_block("dot8_done")
+        builder.cbranch(builder.icmp_signed(">", nblk, ir.Constant(i64, 0)), loop, done)
+        builder.position_at_end(loop)
+        i = builder.phi(i64)
+        acc = builder.phi(vec)
+        i.add_incoming(ir.Constant(i64, 0), entry)
+        acc.add_incoming(zero, entry)
+        va = builder.load(builder.gep(pa, [i]), align=4)
+        vb = builder.load(builder.gep(pb, [i]), align=4)
+        acc2 = builder.fadd(acc, builder.fmul(va, vb))
+        i2 = builder.add(i, ir.Constant(i64, 1))
+        i.add_incoming(i2, loop)
+        acc.add_incoming(acc2, loop)
+        builder.cbranch(builder.icmp_signed("<", i2, nblk), loop, done)
+        builder.position_at_end(done)
+        res = builder.phi(vec)
+        res.add_incoming(zero, entry)
+        res.add_incoming(acc2, loop)
+        e = [builder.extract_element(res, ir.Constant(ir.IntType(32), lane)) for lane in range(8)]
+        return builder.fadd(builder.fadd(builder.fadd(e[0], e[1]), builder.fadd(e[2], e[3])),
+                            builder.fadd(builder.fadd(e[4], e[5]), builder.fadd(e[6], e[7])))
+    return types.float32(a, b, n), codegen
+
+
+@njit(cache=True, nogil=True, boundscheck=False)
+def dot32x8(a, b, n):
+    """:func:`_dot32x8` callable from Python (tests: equal to :func:`_dot32x8_ref`)."""
+    return _dot32x8(a, b, n)
 
 
 @njit(**_OPTS)
-def fk_wrench32(r, faces, S, area, rnorm, R, pos, t, ramp, kx, ky, c, kx32, ky32, amp, amp32,
-                k32, q32, coef32, finite, stretch, depth, rho_g, a_sum, edge, s_t, s_x,
-                d_eta1, d_p1, t0, r0, xy0, eta0, need, keep, cb, pb, c032, out_p, bound):
+def fk_wrench32(r, faces, S, area, nrm, lev, R, pos, t, ramp, kx, ky, c, amp, amp32, k32, q32, coef32,
+                finite, stretch, depth, rho_g, a_sum, edge, s_t, s_x, d_eta1, d_p1, t0, r0,
+                xy0, eta0, need, keep, cb, pb, c064, out_p, bound):
     """fk_wrench with the component sums in float32 and a proven bound on the error.
 
     As :func:`fk_wrench` (vertex placement, dry-vertex bounds, clipping and the pressure
     integral in float64), but the cosines and exponentials of the sea sums in float32
-    (mjship.waves._kernels.fcos32 / fexp32), one vertex at a time over the components (8 lanes),
-    the elevation's cosines reused for the pressure (same phase at the vertex's horizontal
-    position). Phases about G: theta_j = kx_j (x - x_G) + ky_j (y - y_G) + c0_j with
-    c0_j = c_j + kx_j x_G + ky_j y_G reduced to [-pi, pi] in float64, so |theta_j| <=
-    k_j max|r| + pi whatever the ship's position.
+    (mjship.waves._kernels.fcos32r / fexp32), one vertex at a time over the components (padded
+    to a multiple of 8 with zero amplitudes, which add exact zeros), the elevation's cosines
+    reused for the pressure (same phase at the vertex's horizontal position). Phases about G,
+    in float64: theta_j = kx_j (x - x_G) + ky_j (y - y_G) + c0_j with c0_j = c_j + kx_j x_G +
+    ky_j y_G reduced to [-pi, pi], then theta_j itself reduced to [-pi, pi] and only then
+    rounded to float32, so the float32 cosine sees |theta| <= pi whatever the ship's position
+    and size. Sums in a fixed order of eight partial sums (:func:`_dot32x8`).
+
+    kx, ky (n_p,) float64, padded; c (n_c,) float64 phase at t; amp (n_c,) float64; amp32, k32,
+    q32, coef32 (n_p,) float32, padded; area (m,) face areas; nrm (m, 3) |n_k| of the unit
+    outward normals and lev (m, 3) max over the face's vertices of |((r_v - r_G) x n)_k|, body
+    frame.
 
     d_eta1, d_p1: bounds (ramp factor 1) on the error of the elevation and of the dynamic pressure
     at a vertex (the plugin's ``_bounds``); every vertex with |z - eta| <= ramp d_eta1 has its
     elevation recomputed in float64 (fcos), so wet / dry is decided as in float64. ``bound``
-    (2,) receives the bounds on |F_fast - F_exact| and |M_fast - M_exact| (each component), from
-    the faces: the wet part of a face changes only inside the strip |d| <= d_eta, a fraction
-    <= 4 d_eta / (d_max - d_min) of its area (the density of a linear function over a triangle
-    is at most 2 / (d_max - d_min)), so |dF| <= sum_f A_f (dp + frac_f (P_f + dp)) with dp the
-    pressure error bound at the vertices and P_f the largest |p| of its vertices, and |dM| the
-    same sum weighted by the face's largest |r - r_G|.
+    (6,) receives bounds on |F_l,fast - F_l,exact| and |M_l,fast - M_l,exact| for each earth
+    component l. Per face f (area A_f, earth normal n_f, vertex levers w_v = (r_v - r_G) x n_f):
+    the fast and exact pressures at the vertices differ by <= dp = max(ramp d_p1, rho g d_eta)
+    (the dry vertices' extension -rho g d errs by rho g d_eta), the signed distances by <= d_eta,
+    so the fast and the exact linear interpolants d_lin differ by <= d_eta over the face and
+    the two wet parts differ only inside the strip Z = {|d_lin| <= d_eta} of the fast one. With
+    p_e, p_f the exact and fast linear pressures, W_e, W_f the wet parts:
+    int_{W_f} p_f g - int_{W_e} p_e g = int_{W_f} (p_f - p_e) g + (int_{W_f} - int_{W_e}) p_e g,
+    g the weight (n_f)_l (forces) or (w)_l (moments, linear over the face, so |g| <= max over
+    the vertices). Hence, in the body frame, |dF_k| <= B_k = sum_f A_f (dp + frac_f P_f)
+    |n_f,k| and |dM_k| <= the same with max_v |w_v,k| (``nrm``, ``lev``), and along the earth
+    axes |dF_l| <= sum_k |R_lk| B_k (|(R w)_l| <= sum_k |R_lk| |w_k|, summed over faces), where frac_f = min(1, 4 d_eta / (d_max - d_min - 2 d_eta)) bounds
+    area(Z) / A_f (the density of a linear function over a triangle is at most 2 / (d_max -
+    d_min)) and P_f = dp + the largest |p_f| on Z, which, p_f being linear, is attained at a
+    corner of the polygon Z: a vertex with |d| <= d_eta or a point of an edge where d = +-d_eta.
+    Near the waterline p is close to zero, so this term is small against the dp one.
 
     Returns (6,) force [N] and moment about G [N m], earth frame.
     """
     n = r.shape[0]
-    nc = kx.shape[0]
+    nc = c.shape[0]
+    npd = kx.shape[0]
     v = np.empty((n, 3))
     for i in range(n):
         x, y, z = r[i, 0], r[i, 1], r[i, 2]
@@ -426,23 +505,26 @@ def fk_wrench32(r, faces, S, area, rnorm, R, pos, t, ramp, kx, ky, c, kx32, ky32
             keep[i1] = True
             keep[i2] = True
     two_pi = 2.0 * np.pi
+    inv_2pi = 1.0 / two_pi
+    for j in range(npd):
+        c064[j] = 0.0
     for j in range(nc):
         c0 = c[j] + kx[j] * pos[0] + ky[j] * pos[1]
-        c0 -= two_pi * np.floor(c0 / two_pi + 0.5)
-        c032[j] = np.float32(c0)
+        c064[j] = c0 - two_pi * np.floor(c0 * inv_2pi + 0.5)
     d = np.empty(n)
-    rg = ramp * rho_g
     for i in range(n):
         z = v[i, 2]
         if not (keep[i] and z < crest):
             d[i] = z - eta0[i]
             out_p[i] = -rho_g * d[i]
             continue
-        dx32 = np.float32(v[i, 0] - pos[0])
-        dy32 = np.float32(v[i, 1] - pos[1])
-        for j in range(nc):
-            cb[j] = fcos32(kx32[j] * dx32 + ky32[j] * dy32 + c032[j])
-        e = ramp * np.float64(_dot32(amp32, cb, nc))
+        dx = v[i, 0] - pos[0]
+        dy = v[i, 1] - pos[1]
+        for j in range(npd):
+            th = kx[j] * dx + ky[j] * dy + c064[j]
+            th -= two_pi * np.floor(th * inv_2pi + 0.5)
+            cb[j] = fcos32r(np.float32(th))
+        e = ramp * np.float64(_dot32x8(amp32, cb, npd))
         if abs(z - e) <= d_eta:          # wet or dry not certain in float32: float64 sum
             s = 0.0
             for j in range(nc):
@@ -463,21 +545,20 @@ def fk_wrench32(r, faces, S, area, rnorm, R, pos, t, ramp, kx, ky, c, kx32, ky32
                 zm = z
             zm32 = np.float32(zm)
             if finite:
-                for j in range(nc):
+                for j in range(npd):
                     ex = fexp32(k32[j] * zm32)
                     pb[j] = (ex + q32[j] / ex) * cb[j]
             else:
-                for j in range(nc):
+                for j in range(npd):
                     pb[j] = fexp32(k32[j] * zm32) * cb[j]
-            out_p[i] = ramp * np.float64(_dot32(coef32, pb, nc)) - rho_g * z
+            out_p[i] = ramp * np.float64(_dot32x8(coef32, pb, npd)) - rho_g * z
         else:
             out_p[i] = -rho_g * d[i]
     acc = np.zeros(6)
     accumulate(r, faces, S, d, out_p, acc)
-    # the error bound, face by face
+    # the error bound, face by face and component by component (earth frame)
     dp = max(ramp * d_p1, rho_g * d_eta)
-    bf = 0.0
-    bm = 0.0
+    b0 = b1 = b2 = b3 = b4 = b5 = 0.0
     for f in range(faces.shape[0]):
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
         d0, d1, d2 = d[i0], d[i1], d[i2]
@@ -487,13 +568,32 @@ def fk_wrench32(r, faces, S, area, rnorm, R, pos, t, ramp, kx, ky, c, kx32, ky32
         dmax = max(d0, max(d1, d2))
         bb = dp
         if dmax >= 0.0:
-            pm = max(abs(out_p[i0]), max(abs(out_p[i1]), abs(out_p[i2]))) + dp
+            # largest |p| over the strip |d| <= d_eta: its corners
+            pm = 0.0
+            for a in range(3):
+                ia = faces[f, a]
+                ib = faces[f, (a + 1) % 3]
+                da, db = d[ia], d[ib]
+                pa, pq = out_p[ia], out_p[ib]
+                if abs(da) <= d_eta:
+                    pm = max(pm, abs(pa))
+                if da != db:
+                    for lvl in (-d_eta, d_eta):
+                        wl = (lvl - da) / (db - da)
+                        if 0.0 < wl < 1.0:
+                            pm = max(pm, abs(pa + wl * (pq - pa)))
             span = dmax - dmin - 2.0 * d_eta
             frac = 1.0 if span <= 4.0 * d_eta else 4.0 * d_eta / span
-            bb += frac * pm
+            bb += frac * (pm + dp)
         bb *= area[f]
-        bf += bb
-        bm += bb * max(rnorm[i0], max(rnorm[i1], rnorm[i2]))
-    bound[0] = bf
-    bound[1] = bm
+        b0 += bb * nrm[f, 0]
+        b1 += bb * nrm[f, 1]
+        b2 += bb * nrm[f, 2]
+        b3 += bb * lev[f, 0]
+        b4 += bb * lev[f, 1]
+        b5 += bb * lev[f, 2]
+    # body-frame sums to earth components: |(R w)_l| <= sum_k |R_lk| |w_k|
+    for l in range(3):
+        bound[l] = abs(R[l, 0]) * b0 + abs(R[l, 1]) * b1 + abs(R[l, 2]) * b2
+        bound[3 + l] = abs(R[l, 0]) * b3 + abs(R[l, 1]) * b4 + abs(R[l, 2]) * b5
     return _to_earth(acc, R, pos, pos, -1.0)

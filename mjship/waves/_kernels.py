@@ -200,6 +200,11 @@ def COS32_ERR(T):
     return U32 * (3.0 * (T + 2.0 * np.pi) + 15.0) + 5.7e-8
 
 
+COS32R_ERR = (abs(float(np.float32(np.pi / 2.0)) - np.pi / 2.0) + U32 * (np.pi / 2.0 + 15.0)
+              + 5.7e-8)
+"""Bound on |fcos32r(r) - cos(r)| for float32 |r| <= pi (r exact in float32)."""
+
+
 def EXP32_ERR(xmax):
     """Bound on |fexp32(x) / exp(x) - 1| for |x| <= xmax (x exact in float32)."""
     return 7.5e-9 + U32 * 12.0 + np.expm1(3.0 * U32 * (xmax + 1.0))
@@ -227,6 +232,23 @@ def fcos32(theta):
     return -s
 
 
+# * fcos32r(r), r float32 with |r| <= pi (1 + 1e-15) (the froude_krylov kernel reduces its
+#   phases in float64 first): fcos32 without the reduction, cos(r) = -sin(y), y = |r| - pi/2.
+#   Absolute error <= COS32R_ERR = |fl32(pi/2) - pi/2| (0.73 u) + u pi/2 (the subtraction's
+#   rounding; sin is 1-Lipschitz) + 15 u (Horner and coefficients, as above) + 5.7e-8
+#   (truncation at |y| <= pi/2) = 1.3e-6, against COS32_ERR(pi) = 3.4e-6 and ~6e-6 for the
+#   unreduced phases |theta| <= k max|r| + pi of a ship-sized body in short waves.
+
+
+@njit(inline="always", fastmath={"contract"})
+def fcos32r(r):
+    """cos(r) in float32 for float32 |r| <= pi (reduced argument), branch-free; COS32R_ERR."""
+    y = abs(r) - _PIO2_32
+    z = y * y
+    s = y + y * z * (_T3 + z * (_T5 + z * (_T7 + z * (_T9 + z * _T11))))
+    return -s
+
+
 @njit(inline="always", fastmath={"contract"})
 def fexp32(x):
     """exp(x) in float32 (x float32, clamped to [-80, 80]), branch-free; bound EXP32_ERR."""
@@ -243,6 +265,13 @@ def vcos32(theta, out):
     """out = fcos32(theta) elementwise (float32; tests of the bound)."""
     for i in range(theta.shape[0]):
         out[i] = fcos32(theta[i])
+
+
+@njit(**_OPTS)
+def vcos32r(r, out):
+    """out = fcos32r(r) elementwise (float32, |r| <= pi; tests of the bound)."""
+    for i in range(r.shape[0]):
+        out[i] = fcos32r(r[i])
 
 
 @njit(**_OPTS)
