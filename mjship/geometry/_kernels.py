@@ -434,7 +434,7 @@ def dot32x8(a, b, n):
     return _dot32x8(a, b, n)
 
 
-@njit(**_OPTS)
+@njit(fastmath={"contract"}, **_OPTS)   # FMA: fewer roundings, the bounds still hold
 def fk_wrench32(r, faces, S, area, nrm, lev, R, pos, t, ramp, kx, ky, c, amp, amp32, k32, q32, coef32,
                 finite, stretch, depth, rho_g, a_sum, edge, s_t, s_x, d_eta1, d_p1, t0, r0,
                 xy0, eta0, need, keep, cb, pb, c064, out_p, bound):
