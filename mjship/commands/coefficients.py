@@ -181,7 +181,9 @@ def run(args):
     """Run ``mjship coefficients`` with the parsed ``args`` (writes the HydroDB netCDF); returns
     the exit code."""
     from mjship.hydrodb import save_hydrodb
+    from mjship.io.records import check_writable
 
+    check_writable(args.out, "HydroDB")   # before the strip-theory work, not after
     _, db = build(args, speeds(args.speed), headings(args.heading))
     path = save_hydrodb(db, args.out)
     print(f"wrote {path}: {db.sizes['omega']} frequencies, {db.sizes['wave_direction']} headings, "

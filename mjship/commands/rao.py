@@ -32,6 +32,11 @@ def run(args):
     from mjship.frequency import solve_rao
     from mjship.rolldamping.equivalent import critical_roll_damping
     from mjship.hydrodb import load_hydrodb, separate_complex_values
+    from mjship.io.records import check_writable
+
+    for path, what in ((args.out, "RAO file"), (getattr(args, "plot", None), "plot")):
+        if path:
+            check_writable(path, what)
 
     u, b = speeds(args.speed), headings(args.heading)
     if args.hydrodb:
