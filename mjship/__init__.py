@@ -27,6 +27,15 @@ os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(
 
 __version__ = "0.1.0"
 
+# Imported from a source checkout (the current folder on the path shadows an installed copy):
+# pyproject maps mjship.plugins and mjship.assets to the top-level plugins/ and assets/ folders,
+# so let the subpackages be found there too.
+_here = os.path.dirname(os.path.abspath(__file__))
+_root = os.path.dirname(_here)
+if (not os.path.isdir(os.path.join(_here, "plugins"))
+        and os.path.isfile(os.path.join(_root, "plugins", "__init__.py"))):
+    __path__.append(_root)
+
 _API = {
     "Ship": "mjship.ship", "Scenario": "mjship.sim.scenario",
     "simulate": "mjship.sim.simulation", "Simulation": "mjship.sim.simulation",
