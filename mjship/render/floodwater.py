@@ -167,7 +167,7 @@ class _Floodwater:
     def see_through(self, model, ship):
         """Translucent hull and sea: floodwater lies mostly below the waterline. The far ocean
         goes below the keel, out of the line of sight to the water."""
-        for name in ("hull_topside", "hull_bottom"):
+        for name in ("hull_topside", "hull_bottom", "hull_deck"):
             gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
             if gid >= 0:
                 model.geom_rgba[gid, 3] = 0.2

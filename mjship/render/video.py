@@ -17,7 +17,8 @@ from mjship.render.context import _Offscreen
 from mjship.render.floodwater import _Floodwater
 from mjship.render.pose import _smooth_heading, frame_times, interpolate_pose
 from mjship.render.sea import SEA_RESOLUTION, SeaSurface, _sea_amplitude_bound, _sea_patch_geometry
-from mjship.render.visual import CAMERAS, _camera, build_visual_model
+from mjship.render.visual import (CAMERAS, _camera, _mean_wave_direction, _sun_direction,
+                                  build_visual_model, view_size)
 
 
 def _overlay_text(ds, times):
@@ -128,8 +129,13 @@ class _Scene:
         self.labels = _overlay_text(ds, times) if opts.overlay and opts.width >= 320 else None
         self.heading = np.degrees(_smooth_heading(ds, times))
         self.L = max(float(ship.length), 1e-3)
+        self.size = view_size(ship)     # camera distances: the length, or more for a pontoon
         self.z_look = float(np.mean(pos[:, 2]))
         self.initial = np.array([pos[0, 0], pos[0, 1], self.z_look])
+        sun = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_LIGHT, "mjship_sun")
+        if sun >= 0:     # a low sun along the waves, on the first frame's camera side
+            az0 = _camera(opts.camera, self.size, self.initial, self.heading[0], self.initial)[2]
+            model.light_dir[sun] = _sun_direction(az0, _mean_wave_direction(sea))
 
     def pose(self, i, t, screen):
         """Set frame i's ship pose and sea height field, then the kinematics and lights."""
@@ -147,7 +153,8 @@ class _Scene:
     def aim(self, i, cam, opts):
         """Point the free camera for frame i (named camera, elevation and distance overrides)."""
         pos, L = self.pos, self.L
-        look, dist, az, el = _camera(opts.camera, L, np.array([pos[i, 0], pos[i, 1], self.z_look]),
+        look, dist, az, el = _camera(opts.camera, self.size,
+                                     np.array([pos[i, 0], pos[i, 1], self.z_look]),
                                      self.heading[i], self.initial)
         dist = dist if opts.distance is None else opts.distance * L
         el = el if opts.elevation is None else opts.elevation
