@@ -7,13 +7,26 @@ A ship file (all lengths in m, masses in kg; see ``assets/ships/*.toml``)::
     rho = 1025.0                 # water density, optional
 
     [hull]
-    type = "box"                 # box | wigley | lewis | mesh
+    type = "box"                 # box | wigley | lewis | offsets | lewis_stations | mesh
     length = 100.0               # box, wigley, lewis
     beam = 16.0                  # box, wigley, lewis
     depth = 10.0                 # box, wigley, lewis
     draft = 6.0                  # design draft (wigley, lewis)
     cb = 0.6                     # block coefficient (lewis)
     cm = 0.98                    # midship coefficient (lewis, optional)
+    alpha = 0.0                  # wigley, optional: Journee's (1992) modified Wigley forms,
+    a2 = 0.0                     #   y = B/2 [(1-s^2)(1-xi^2)(1+a2 xi^2) + alpha s^2 (1-s^8)(1-xi^2)^4]
+                                 #   (default 0, 0: the parabolic Wigley hull; see hulls.wigley)
+    stations = [-50.0, 0.0, 50.0]  # offsets, lewis_stations: station x [m], increasing (centred
+                                 #   on x = 0, midway between the end stations)
+    waterlines = [0.0, 3.0, 6.0] # offsets: z above the keel [m], from 0; the top one is the deck
+    half_breadths = [[0, 0, 0], [7, 8, 8], [0, 0, 0]]  # offsets: [m], one row per station
+    # file = "offsets.csv"       # offsets: ... or the table from a CSV file instead (relative to
+                                 #   the ship file; layout in hulls.read_offsets_csv: a header
+                                 #   "x, z_1, z_2, ..." then one line "x, y_1, y_2, ..." per station)
+    beams = [0.0, 16.0, 0.0]     # lewis_stations: per station waterline beam B_s [m]
+    drafts = [6.0, 6.0, 6.0]     # lewis_stations: per station draft T_s [m] (keel at max - T_s)
+    sigmas = [1.0, 0.9, 1.0]     # lewis_stations: per station area coefficient A_s / (B_s T_s)
     resolution = {}              # passed to the generator (box, wigley, lewis: panel counts)
     file = "hull.stl"            # mesh (relative to the ship file)
     scale = 1.0                  # mesh: mesh units to metres
@@ -57,18 +70,21 @@ from mjship.inputs import TableReader as _Reader, check_keys, parse_toml, read_t
 _SECTIONS = {
     "ship": {"name", "rho", "g", "description"},
     "hull": {"type", "length", "beam", "depth", "draft", "cb", "cm", "file", "scale",
-             "resolution", "offset", "origin"},
+             "resolution", "offset", "origin", "alpha", "a2", "stations", "waterlines",
+             "half_breadths", "beams", "drafts", "sigmas"},
     "loading": {"draft", "displacement", "kg", "lcg", "tcg", "gyradius", "inertia"},
     "appendages": {"bilge_keels", "fins"},
     "compartments": None,
     "openings": None,
 }
-_HULL_TYPES = {"box", "wigley", "lewis", "mesh"}
+_HULL_TYPES = {"box", "wigley", "lewis", "offsets", "lewis_stations", "mesh"}
 # the [hull] keys each hull type reads (any other is refused rather than silently ignored)
 _HULL_KEYS = {
     "box": {"type", "length", "beam", "depth", "resolution"},
-    "wigley": {"type", "length", "beam", "depth", "draft", "resolution"},
+    "wigley": {"type", "length", "beam", "depth", "draft", "alpha", "a2", "resolution"},
     "lewis": {"type", "length", "beam", "depth", "draft", "cb", "cm", "resolution"},
+    "offsets": {"type", "stations", "waterlines", "half_breadths", "file", "resolution"},
+    "lewis_stations": {"type", "stations", "beams", "drafts", "sigmas", "depth", "resolution"},
     "mesh": {"type", "file", "scale", "origin", "offset"},
 }
 _ORIGINS = ("keel", "waterline")
@@ -104,7 +120,7 @@ class Ship:
     length, beam, depth : float
         Main dimensions [m] (the mesh's extent for mesh hulls).
     hull_type : str
-        ``box``, ``wigley``, ``lewis`` or ``mesh``.
+        ``box``, ``wigley``, ``lewis``, ``offsets``, ``lewis_stations`` or ``mesh``.
     file : str or None
         The ship file read.
     toml_text : str
@@ -259,6 +275,8 @@ def _build_hull(table, file, base_dir):
     res = table.get("resolution", {})
     if not isinstance(res, dict):
         raise r.error("resolution", "must be a table of generator options")
+    if kind in ("offsets", "lewis_stations"):
+        return _build_tabulated(kind, table, r, res, file, base_dir)
     if kind == "mesh":
         fname = r.string("file", required=True)
         if not fname.strip():
@@ -300,7 +318,8 @@ def _build_hull(table, file, base_dir):
                 if T >= D:
                     raise r.error("draft", f"design draft must be below the depth {D} m")
                 if kind == "wigley":
-                    mesh = hulls.wigley(L, B, T, D, **res)
+                    kw = {k: r.number(k) for k in ("alpha", "a2") if r.has(k)}
+                    mesh = hulls.wigley(L, B, T, D, **kw, **res)
                 else:
                     cb = r.number("cb", required=True, positive=True)
                     if cb > 1:
@@ -321,6 +340,59 @@ def _build_hull(table, file, base_dir):
             raise MeshError(exc.message, file=file, field=r.field("type"), value=kind) from None
         dims = (L, B, D)
     return mesh, dims, kind
+
+
+def _build_tabulated(kind, table, r, res, file, base_dir):
+    """An ``offsets`` or ``lewis_stations`` hull: (mesh, (L, B, D), kind)."""
+    from mjship.geometry import hulls
+    from mjship.geometry.mesh import check_mesh
+
+    for key in res:
+        if not isinstance(key, str) or not key.isidentifier():
+            raise InputError("bad generator option", file=file, field=f"hull.resolution.{key}",
+                             value=res[key])
+    try:
+        if kind == "offsets":
+            inline = [k for k in ("stations", "waterlines", "half_breadths") if k in table]
+            if r.has("file"):
+                if inline:
+                    raise r.error(inline[0], "give the offsets either inline or as a 'file', "
+                                             "not both")
+                fname = r.string("file", required=True)
+                cpath = (base_dir / fname) if not Path(fname).is_absolute() else Path(fname)
+                if not cpath.is_file():
+                    raise r.error("file", f"offset table not found at {cpath}")
+                x, z, hb = hulls.read_offsets_csv(cpath)
+            else:
+                missing = [k for k in ("stations", "waterlines", "half_breadths")
+                           if k not in table]
+                if missing:
+                    raise r.error(missing[0], "is required for an offsets hull (or give the "
+                                              "table as a CSV 'file')")
+                x, z, hb = table["stations"], table["waterlines"], table["half_breadths"]
+            mesh = hulls.offsets(x, z, hb, **res)
+        else:
+            missing = [k for k in ("stations", "beams", "drafts", "sigmas", "depth")
+                       if k not in table]
+            if missing:
+                raise r.error(missing[0], "is required for a lewis_stations hull")
+            D = r.number("depth", required=True, positive=True)
+            mesh = hulls.lewis_stations(table["stations"], table["beams"], table["drafts"],
+                                        table["sigmas"], D, **res)
+        check_mesh(mesh, "hull")
+    except TypeError as exc:  # unknown generator option
+        raise r.error("resolution", f"bad generator option: {exc}") from None
+    except InputError as exc:
+        if exc.file is not None:
+            raise
+        key = exc.field
+        field = f"hull.resolution.{key}" if key in res else r.field(key or "type")
+        raise InputError(exc.message, file=file, field=field,
+                         value=res.get(key, exc.value)) from None
+    except MeshError as exc:
+        raise MeshError(exc.message, file=file, field=r.field("type"), value=kind) from None
+    lo, hi = mesh.bounds
+    return mesh, (float(hi[0] - lo[0]), float(hi[1] - lo[1]), float(hi[2] - lo[2])), kind
 
 
 def _check_keel(mesh, r, origin, offset):

@@ -2,6 +2,8 @@
 G, with forward speed; mjship.strip.strip3d)."""
 from __future__ import annotations
 
+import argparse
+
 import numpy as np
 
 from mjship.errors import InputError
@@ -47,8 +49,19 @@ def add_common(p, omega_default=(0.2, 2.0, 28)):
     else:
         help_ = ("wave frequencies: min max count [rad/s] (default "
                  f"{' '.join(f'{v:g}' for v in omega_default)})")
-    p.add_argument("--omega", type=float, nargs=3, metavar=("MIN", "MAX", "N"),
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--omega", type=float, nargs=3, metavar=("MIN", "MAX", "N"),
                    default=omega_default, help=help_)
+    # the list forms store a FrequencyList into the same dest, so that code testing whether
+    # --omega was given (rao with --hydrodb refuses it) sees them too
+    g.add_argument("--omega-list", dest="omega", type=float, nargs="+", metavar="OMEGA",
+                   action=_ListAction, help="wave frequencies as a list [rad/s]")
+    g.add_argument("--periods", dest="omega", type=float, nargs="+", metavar="T",
+                   action=_ListAction, help="wave periods as a list [s] (omega = 2 pi / T)")
+    g.add_argument("--lambda-over-l", dest="omega", type=float, nargs="+", metavar="R",
+                   action=_ListAction,
+                   help="wave lengths as a list of ratios lambda / L to the ship length L of the "
+                        "ship file (deep water: omega = sqrt(2 pi g / (R L)))")
     p.add_argument("--stations", type=int, default=21, help="number of strips (default 21)")
     p.add_argument("--method", choices=("closefit", "lewis"), default="closefit",
                    help="2-D section method (default closefit)")
@@ -61,22 +74,59 @@ def add_common(p, omega_default=(0.2, 2.0, 28)):
                         "motion approximation (zero speed; '_roll' adds the relative roll)")
 
 
+class FrequencyList(list):
+    """The values of ``--omega-list``, ``--periods`` or ``--lambda-over-l`` (``option``: which)."""
+
+    def __init__(self, option, values):
+        super().__init__(values)
+        self.option = option
+
+
+class _ListAction(argparse.Action):
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, FrequencyList(option_string, values))
+
+
+def _from_list(spec, ship):
+    """Frequencies [rad/s], ascending, of a :class:`FrequencyList`."""
+    v = np.asarray(spec, dtype=float)
+    opt = spec.option
+    if v.size == 0 or not np.all(np.isfinite(v)) or np.any(v <= 0):
+        raise InputError("needs positive finite values", field=opt, value=list(spec))
+    if opt == "--omega-list":
+        w = v
+    elif opt == "--periods":
+        w = 2 * np.pi / v
+    else:   # --lambda-over-l, deep water: k = 2 pi / lambda, omega^2 = g k
+        if ship is None:
+            raise InputError("needs the ship (its length)", field=opt)
+        w = np.sqrt(2 * np.pi * ship.g / (v * ship.length))
+    w = np.sort(w)
+    if np.any(np.diff(w) <= 0):
+        raise InputError("gives the same frequency twice", field=opt, value=list(spec))
+    return w
+
+
 def frequencies(args, ship=None):
-    """Wave frequencies from ``--omega MIN MAX N``.
+    """Wave frequencies from ``--omega MIN MAX N``, ``--omega-list``, ``--periods`` or
+    ``--lambda-over-l``.
 
     Parameters
     ----------
     args : argparse.Namespace
-        With ``omega`` = (min [rad/s], max [rad/s], count), or None for
-        :func:`time_domain_frequencies` of ``ship``.
+        With ``omega`` = (min [rad/s], max [rad/s], count), a :class:`FrequencyList` (the list
+        options: frequencies [rad/s], periods [s] or wave length / ship length, deep water), or
+        None for :func:`time_domain_frequencies` of ``ship``.
     ship : Ship, optional
-        Needed when ``args.omega`` is None.
+        Needed when ``args.omega`` is None or a ``--lambda-over-l`` list.
 
     Returns
     -------
     ndarray
-        Equally spaced frequencies [rad/s].
+        Frequencies [rad/s], ascending (equally spaced for ``--omega``).
     """
+    if isinstance(getattr(args, "omega", None), FrequencyList):
+        return _from_list(args.omega, ship)
     if getattr(args, "omega", None) is None:
         if ship is None:
             raise InputError("needs a ship for the default frequencies", field="--omega")

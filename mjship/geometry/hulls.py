@@ -1,4 +1,5 @@
-"""Parametric hull generators: box barge, Wigley hull, Lewis-section monohull.
+"""Hull generators: box barge, Wigley hull (and Journee's modified Wigley forms), Lewis-section
+monohull, Lewis sections given per station, and a lines plan's offset table.
 
 All return a watertight :class:`trimesh.Trimesh` with outward normals in the hull frame of
 :mod:`mjship.conventions`: x forward from -L/2 (stern) to +L/2 (bow), midships at x = 0, y to
@@ -34,6 +35,21 @@ def _positive(name, value):
     if not np.isfinite(v) or v <= 0:
         raise InputError("must be a positive finite number", field=name, value=value)
     return v
+
+
+def _finite(name, value):
+    if isinstance(value, (bool, str)) or not isinstance(value, (int, float, np.number)) \
+            or not np.isfinite(value):
+        raise InputError("must be a finite number", field=name, value=value)
+    return float(value)
+
+
+def wigley_volume(length, beam, draft, alpha=0.0, a2=0.0):
+    """Exact displaced volume at the design draft of :func:`wigley` (the integral of its formula):
+    V = (L B T / 2) [(2/3)(4/3 + 4 a2/15) + alpha (8/33)(256/315)]; (4/9) L B T for the parabolic
+    hull."""
+    return 0.5 * length * beam * draft * (2.0 / 3.0 * (4.0 / 3.0 + 4.0 * a2 / 15.0)
+                                          + alpha * 8.0 / 33.0 * 256.0 / 315.0)
 
 
 def _count(name, value, minimum):
@@ -143,7 +159,7 @@ def box(length, beam, depth, n_x=2, n_y=1, n_z=1):
     return _loft(x, ring)
 
 
-def wigley(length, beam, draft, depth, n_x=41, n_z=12, n_above=2, n_deck=1):
+def wigley(length, beam, draft, depth, n_x=41, n_z=12, n_above=2, n_deck=1, alpha=0.0, a2=0.0):
     """Wigley hull (Wigley 1934; the ITTC seakeeping form with a parabolic waterline and section).
 
         y = B/2 (1 - (2x/L)^2) (1 - (zeta/T)^2),   -T <= zeta <= 0,
@@ -168,6 +184,19 @@ def wigley(length, beam, draft, depth, n_x=41, n_z=12, n_above=2, n_deck=1):
         Segments of topside, >= 1.
     n_deck : int, optional
         Deck segments per half beam, >= 1.
+    alpha, a2 : float, optional
+        The modified Wigley forms of the Delft / Journee (1992) test series (Journee, "Experiments
+        and calculations on 4 Wigley hull forms in head waves", Delft report 909): with
+        xi = 2x/L and s = -zeta/T (0 at the waterline, 1 at the keel),
+
+            y = B/2 [(1 - s^2)(1 - xi^2)(1 + a2 xi^2) + alpha s^2 (1 - s^8)(1 - xi^2)^4],
+
+        (Journee's models: I a2 = 0.2, alpha = 0; II a2 = alpha = 0; III a2 = 0.2, alpha = 1;
+        IV a2 = 0, alpha = 1). The alpha term is zero at the keel and the waterline, so the
+        draft, beam and the wall-sided topside (y = B/2 (1 - xi^2)(1 + a2 xi^2)) keep their
+        meaning. Exact volume at draft T (:func:`wigley_volume`):
+        V = (L B T / 2) [(2/3)(4/3 + 4 a2/15) + alpha (8/33)(256/315)]. Default 0, 0 is the
+        parabolic hull above, bit for bit. Needs a2 > -1 and a non-negative half-breadth.
 
     Returns
     -------
@@ -180,11 +209,23 @@ def wigley(length, beam, draft, depth, n_x=41, n_z=12, n_above=2, n_deck=1):
         raise InputError(f"the depth must exceed the draft {T} m", field="depth", value=depth)
     n_x, n_z = _count("n_x", n_x, 3), _count("n_z", n_z, 2)
     n_above, n_deck = _count("n_above", n_above, 1), _count("n_deck", n_deck, 1)
+    alpha, a2 = _finite("alpha", alpha), _finite("a2", a2)
+    if a2 <= -1:
+        raise InputError("must exceed -1 (the waterline half-breadth B/2 (1 - xi^2)(1 + a2 xi^2) "
+                         "would be negative near the ends)", field="a2", value=a2)
     x = np.linspace(-L / 2, L / 2, n_x)
     zeta = np.linspace(-T, 0.0, n_z + 1)       # uniform: the section parabola's curvature is constant
     z_half = np.concatenate([T + zeta, np.linspace(T, D, n_above + 1)[1:]])
     zeta_c = np.minimum(z_half - T, 0.0)
     hy = B / 2 * (1 - (2 * x[:, None] / L) ** 2) * (1 - (zeta_c[None, :] / T) ** 2)
+    if a2 != 0.0:
+        hy = hy * (1 + a2 * (2 * x[:, None] / L) ** 2)
+    if alpha != 0.0:
+        s2 = (zeta_c[None, :] / T) ** 2
+        hy = hy + B / 2 * alpha * s2 * (1 - s2 ** 4) * (1 - (2 * x[:, None] / L) ** 2) ** 4
+    if np.any(hy < 0):
+        raise InputError("gives a negative half-breadth on the hull (a too negative alpha)",
+                         field="alpha", value=alpha)
     hz = np.tile(z_half, (n_x, 1))
     return _loft(x, _ring(hy, hz, D, n_deck))
 
@@ -302,3 +343,216 @@ def _topside(hy, hz, T, D, n_above):
     hy = np.concatenate([hy, np.repeat(hy[:, -1:], n_above, axis=1)], axis=1)
     hz = np.concatenate([hz, np.tile(top, (n_x, 1))], axis=1)
     return hy, hz
+
+
+def _array(name, value, ndim):
+    """A finite float array of ``ndim`` dimensions (InputError naming ``name`` otherwise)."""
+    try:
+        a = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"must be {'a list' if ndim == 1 else 'a list of rows'} of numbers"
+                         + ("" if ndim == 1 else ", all rows of the same length"),
+                         field=name, value=value) from None
+    if a.ndim != ndim or a.size == 0 or not np.all(np.isfinite(a)):
+        raise InputError(f"must be {'a list' if ndim == 1 else 'a list of rows'} of finite numbers"
+                         + ("" if ndim == 1 else ", all rows of the same length"),
+                         field=name, value=value)
+    return a
+
+
+def _increasing(name, a, minimum):
+    if a.size < minimum or np.any(np.diff(a) <= 0):
+        raise InputError(f"must hold at least {minimum} strictly increasing values", field=name,
+                         value=a.tolist())
+    if a.size > MAX_COUNT:
+        raise InputError(f"must hold at most {MAX_COUNT} values", field=name, value=a.size)
+
+
+def offsets(stations, waterlines, half_breadths, n_deck=1, centre=True):
+    """Hull from an offset table (a lines plan's table of half-breadths).
+
+    The surface is lofted through the offsets, piecewise linear in x between the stations and in
+    z between the waterlines (sections interpolated linearly from one station to the next); each
+    section runs from the centreline at the lowest waterline out to its half-breadth there, up
+    through the half-breadths of the waterlines, and across a flat deck at the top waterline.
+    A station whose half-breadths are all zero is a stem (or stern) line; an end station with
+    beam is closed by a flat transom. Planar where the offsets are (a box is exact); a curved hull
+    converges to its surface as the table is refined (second order).
+
+    Parameters
+    ----------
+    stations : sequence of float
+        Station positions x [m], strictly increasing (aft to forward), >= 2 of them.
+    waterlines : sequence of float
+        Waterline heights z above the keel (baseline) [m], strictly increasing from 0, >= 2.
+    half_breadths : sequence of sequences of float
+        ``half_breadths[i][j]`` >= 0 is the half-breadth [m] of station i at waterline j (one row
+        per station, one column per waterline).
+    n_deck : int, optional
+        Deck segments per half beam, >= 1.
+    centre : bool, optional
+        Shift x so that midway between the end stations is x = 0 (the hull frame's midships).
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed mesh in the hull frame (keel at z = 0, deck at the top waterline).
+    """
+    x = _array("stations", stations, 1)
+    z = _array("waterlines", waterlines, 1)
+    hb = _array("half_breadths", half_breadths, 2)
+    _increasing("stations", x, 2)
+    _increasing("waterlines", z, 2)
+    if z[0] != 0.0:
+        raise InputError("must start at the keel, z = 0 (heights above the baseline)",
+                         field="waterlines", value=z.tolist())
+    if hb.shape != (x.size, z.size):
+        raise InputError(f"must have one row per station ({x.size}) and one value per waterline "
+                         f"({z.size}) in each row, not {hb.shape[0]} x {hb.shape[1]}",
+                         field="half_breadths", value=list(hb.shape))
+    if np.any(hb < 0):
+        raise InputError("must be >= 0 (half-breadths from the centreline)",
+                         field="half_breadths", value=float(hb.min()))
+    if not np.any(hb > 0):
+        raise InputError("are all zero: no hull", field="half_breadths", value=0.0)
+    n_deck = _count("n_deck", n_deck, 1)
+    if centre:
+        x = x - 0.5 * (x[0] + x[-1])
+    n = x.size
+    hy = np.concatenate([np.zeros((n, 1)), hb], axis=1)       # centreline keel point first
+    hz = np.tile(np.concatenate([[0.0], z]), (n, 1))
+    return _loft(x, _ring(hy, hz, float(z[-1]), n_deck))
+
+
+def read_offsets_csv(path):
+    """Read an offset table from a CSV file (the layout of a lines plan's table).
+
+    Layout: lines starting with ``#`` and blank lines are ignored; the first other line is the
+    header, a label (e.g. ``x``) and then the waterline heights z [m] above the keel; every
+    further line is a station, its x [m] and then its half-breadths [m] at those waterlines::
+
+        # x [m], half-breadths [m] at waterlines z [m]
+        x,    0.0, 2.0, 4.0, 6.0
+        -50,  0.0, 0.0, 0.0, 0.0
+        0,    7.0, 8.0, 8.0, 8.0
+        50,   0.0, 0.0, 0.0, 0.0
+
+    Commas, semicolons, tabs or spaces separate the values.
+
+    Returns
+    -------
+    stations, waterlines, half_breadths : ndarray
+    """
+    import re
+
+    rows = []
+    try:
+        text = open(path, encoding="utf-8").read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read the offset table: {exc}", file=str(path)) from None
+    for k, line in enumerate(text.splitlines(), 1):
+        s = line.strip()
+        if not s or s.startswith("#"):
+            continue
+        parts = [p for p in re.split(r"[,;\s]+", s) if p]
+        rows.append((k, parts))
+    if len(rows) < 3:
+        raise InputError("needs a header line of waterline heights and at least 2 station lines",
+                         file=str(path))
+
+    def numbers(k, parts):
+        try:
+            return [float(p) for p in parts]
+        except ValueError:
+            raise InputError(f"line {k}: not a row of numbers", file=str(path),
+                             value=" ".join(parts)) from None
+
+    k0, head = rows[0]
+    z = numbers(k0, head[1:])
+    x, hb = [], []
+    for k, parts in rows[1:]:
+        v = numbers(k, parts)
+        if len(v) != len(z) + 1:
+            raise InputError(f"line {k}: needs x and {len(z)} half-breadths (one per waterline "
+                             "of the header)", file=str(path), value=" ".join(parts))
+        x.append(v[0])
+        hb.append(v[1:])
+    return np.array(x), np.array(z), np.array(hb)
+
+
+def lewis_stations(stations, beams, drafts, sigmas, depth, n_z=12, n_above=2, n_deck=1,
+                   centre=True):
+    """Hull lofted through Lewis-form sections given station by station.
+
+    Each station has its own waterline beam B_s, draft T_s and area coefficient sigma_s; its
+    section is the Lewis form (Lewis 1929, :func:`mjship.strip.lewis.lewis_coefficients`,
+    clamped into the valid range of Vredeveldt & Journee 1993 as in :func:`lewis_hull`) hanging
+    from the design waterline z = T = max T_s, so a station of smaller draft has its keel at
+    z = T - T_s. A station with B_s = 0 is a stem line down to its draft. Above the waterline the
+    sides are vertical to a flat deck at ``depth``; end stations with beam are closed by flat ends.
+
+    Parameters
+    ----------
+    stations : sequence of float
+        x [m], strictly increasing, >= 2.
+    beams, drafts, sigmas : sequence of float
+        Per station: B_s >= 0 [m], T_s > 0 [m] and sigma_s = A_s / (B_s T_s) in (0, 1].
+    depth : float
+        Deck height above the keel [m], > max T_s.
+    n_z, n_above, n_deck : int, optional
+        Segments of each section below the waterline (>= 2), of topside (>= 1), of deck per half
+        beam (>= 1).
+    centre : bool, optional
+        Shift x so that midway between the end stations is x = 0.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed mesh in the hull frame (keel at z = 0).
+    """
+    from mjship.strip.lewis import lewis_coefficients, lewis_map
+
+    x = _array("stations", stations, 1)
+    _increasing("stations", x, 2)
+    B = _array("beams", beams, 1)
+    T = _array("drafts", drafts, 1)
+    sig = _array("sigmas", sigmas, 1)
+    for name, a in (("beams", B), ("drafts", T), ("sigmas", sig)):
+        if a.size != x.size:
+            raise InputError(f"needs one value per station ({x.size})", field=name,
+                             value=a.size)
+    if np.any(B < 0):
+        raise InputError("must be >= 0", field="beams", value=float(B.min()))
+    if not np.any(B > 0):
+        raise InputError("are all zero: no hull", field="beams", value=0.0)
+    if np.any(T <= 0):
+        raise InputError("must be > 0", field="drafts", value=float(T.min()))
+    if np.any(sig <= 0) or np.any(sig > 1):
+        raise InputError("must lie in (0, 1]", field="sigmas",
+                         value=float(sig[(sig <= 0) | (sig > 1)][0]))
+    D = _positive("depth", depth)
+    Tw = float(T.max())
+    if D <= Tw:
+        raise InputError(f"the depth must exceed the largest station draft {Tw} m",
+                         field="depth", value=depth)
+    n_z, n_above = _count("n_z", n_z, 2), _count("n_above", n_above, 1)
+    n_deck = _count("n_deck", n_deck, 1)
+    if centre:
+        x = x - 0.5 * (x[0] + x[-1])
+    n = x.size
+    theta = np.linspace(0.0, np.pi / 2, n_z + 1)              # keel -> port waterline
+    hy = np.zeros((n, n_z + 1))
+    hz = Tw - T[:, None] * np.cos(theta)[None, :]               # zero-beam stations: stem lines
+    inner = B > 0
+    a1, a3, ms, _ = lewis_coefficients(B[inner], T[inner], sig[inner])
+    y_l, z_l = lewis_map(np.atleast_1d(a1)[:, None], np.atleast_1d(a3)[:, None],
+                         np.atleast_1d(ms)[:, None], theta[None, :])
+    y_l[:, 0] = 0.0
+    z_l[:, -1] = 0.0
+    z_l[:, 0] = -T[inner]
+    hy[inner] = y_l
+    # full forms bulge below their keel point off the centreline: flatten onto the keel level
+    keel = (Tw - T)[:, None]
+    hz[inner] = np.maximum(Tw + z_l, keel[inner])
+    hy, hz = _topside(hy, hz, Tw, D, n_above)
+    return _loft(x, _ring(hy, hz, D, n_deck))
