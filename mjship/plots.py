@@ -136,27 +136,81 @@ def _output_groups(ds):
     return groups
 
 
-def plot_outputs(ds, owner, items, path):
-    """One panel per recorded plugin output (at most 12; the rest are listed in the title)."""
+def unit_label(name, units):
+    """Axis label ``name [units]`` from a variable's ``units`` attribute: dimensionless ("1",
+    "-", "") reads ``[-]``; a missing or "unknown" attribute says so instead of leaving the name
+    bare."""
+    u = "" if units is None else str(units).strip()
+    if u in ("1", "-", "dimensionless"):
+        u = "-"
+    elif u in ("", "unknown", "?"):
+        u = "units not recorded"
+    return f"{name} [{u}]"
+
+
+OUTPUTS_PER_PAGE = 24
+
+
+def output_figures(ds, owner, items, per_page=OUTPUTS_PER_PAGE):
+    """Figures of a plugin's recorded outputs, one panel per output, every output drawn: a grid
+    sized to the count (up to three columns), a further page for every ``per_page`` outputs.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Run record.
+    owner : str
+        The plugin (figure title).
+    items : list of (label, variable)
+        The outputs, as :func:`_output_groups` gives them.
+    per_page : int
+        Most panels on one figure.
+
+    Returns
+    -------
+    list of matplotlib.figure.Figure
+        One figure per page, each panel's y label naming the output and its unit.
+    """
     t = ds["time"].values
-    shown = items[:12]
-    n = len(shown)
-    cols = 2 if n > 3 else 1
-    rows = int(np.ceil(n / cols))
-    fig = Figure(figsize=(10, 2.0 + 1.8 * rows), layout="constrained")
-    axes = np.atleast_1d(fig.subplots(rows, cols, sharex=True, squeeze=False)).ravel()
-    for ax, (label, v) in zip(axes, shown):
-        ax.plot(t, ds[v].values, lw=1.0)
-        units = ds[v].attrs.get("units", "")
-        ax.set_ylabel(f"{label}" + (f" [{units}]" if units else ""), fontsize=8)
-        ax.grid(alpha=0.3)
-    for ax in axes[n:]:
-        ax.set_visible(False)
-    for ax in axes[max(n - cols, 0):n]:
-        ax.set_xlabel("time [s]")
-    more = f" (+{len(items) - n} more not shown)" if len(items) > n else ""
-    fig.suptitle(_title(ds, f"{owner} outputs{more}"))
-    return _save(fig, path)
+    pages = [items[i:i + per_page] for i in range(0, len(items), per_page)] or [[]]
+    figs = []
+    for k, page in enumerate(pages):
+        n = max(len(page), 1)
+        cols = 1 if n <= 3 else (2 if n <= 8 else 3)
+        rows = int(np.ceil(n / cols))
+        fig = Figure(figsize=(10 if cols < 3 else 13, 2.0 + 1.8 * rows), layout="constrained")
+        axes = np.atleast_1d(fig.subplots(rows, cols, sharex=True, squeeze=False)).ravel()
+        for ax, (label, v) in zip(axes, page):
+            ax.plot(t, ds[v].values, lw=1.0)
+            ax.set_ylabel(unit_label(label, ds[v].attrs.get("units")), fontsize=8)
+            ax.grid(alpha=0.3)
+        for ax in axes[len(page):]:
+            ax.set_visible(False)
+        for ax in axes[max(len(page) - cols, 0):len(page)]:
+            ax.set_xlabel("time [s]")
+        what = f"{owner} outputs"
+        if len(pages) > 1:
+            what += f" (page {k + 1} of {len(pages)}, {len(items)} outputs)"
+        fig.suptitle(_title(ds, what))
+        figs.append(fig)
+    return figs
+
+
+def plot_outputs(ds, owner, items, path, per_page=OUTPUTS_PER_PAGE):
+    """Every recorded output of a plugin, one panel each (:func:`output_figures`): ``path``
+    holds the first page, ``<stem>_2<suffix>``... the further ones.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The PNGs written, first page first.
+    """
+    path = Path(path)
+    out = []
+    for k, fig in enumerate(output_figures(ds, owner, items, per_page)):
+        p = path if k == 0 else path.with_name(f"{path.stem}_{k + 1}{path.suffix}")
+        out.append(_save(fig, p))
+    return out
 
 
 def plot_wave_elevation(ds, sea, path):
@@ -187,7 +241,7 @@ def plot_wave_elevation(ds, sea, path):
     if "displacement" in ds:
         ax.plot(t, ds["displacement"].values[:, 2], lw=1.0, label="heave")
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("[m]")
+    ax.set_ylabel("elevation, heave [m]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.suptitle(_title(ds, "sea at the ship"))
@@ -227,7 +281,7 @@ def plot_record(ds, outdir, prefix=""):
     if sea is not None:
         paths.append(plot_wave_elevation(ds, sea, out / f"{prefix}waves.png"))
     for owner, items in _output_groups(ds).items():
-        paths.append(plot_outputs(ds, owner, items, out / f"{prefix}outputs_{owner}.png"))
+        paths.extend(plot_outputs(ds, owner, items, out / f"{prefix}outputs_{owner}.png"))
     return paths
 
 

@@ -8,6 +8,18 @@ from pathlib import Path
 import numpy as np
 
 
+#: units of the printed coefficients: the extinction curve's a, b, c (phi in rad), the damping
+#: per unit virtual inertia b1, b2, b3 and the dimensional B1, B2, B3
+EXTINCTION_UNITS = ("-", "1/rad", "1/rad^2")
+B_UNITS = ("1/s", "1/rad", "s/rad^2")
+DIMENSIONAL_UNITS = ("N m s/rad", "N m s^2/rad^2", "N m s^3/rad^3")
+
+
+def _values(names, values, units):
+    """``name = value unit`` for each coefficient, two spaces apart."""
+    return "  ".join(f"{n} = {v:.5g} [{u}]" for n, v, u in zip(names, values, units))
+
+
 def add_parser(sub):
     """Register the ``decay`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("decay", help="roll decay analysis (extinction curve, damping coefficients)")
@@ -27,18 +39,22 @@ def run(args):
 
     t, phi = read_record(args.record)
     a = analyse(t, phi, cubic=args.cubic)
-    names = ("b1 [1/s]", "b2 [1/rad]", "b3 [s/rad^2]")
     print(f"record: {args.record}   peaks analysed: {a.peaks.size}")
     print(f"damped natural frequency omega0 = {a.omega0:.5f} rad/s (period {2 * np.pi / a.omega0:.3f} s)")
     print("extinction curve  Delta phi = a phi_m + b phi_m^2" + (" + c phi_m^3" if a.cubic else "")
-          + ":  " + "  ".join(f"{k} = {v:.5g}" for k, v in zip("abc", a.extinction)))
-    print("per unit virtual inertia (extinction): " + "  ".join(f"{n} = {v:.5g}" for n, v in zip(names, a.b_extinction)))
+          + " (phi in rad):  " + _values("abc", a.extinction, EXTINCTION_UNITS))
+    print("per unit virtual inertia (extinction): "
+          + _values(("b1", "b2", "b3"), a.b_extinction, B_UNITS))
     if a.b_direct is not None:
-        print("per unit virtual inertia (equation fit): " + "  ".join(f"{n} = {v:.5g}" for n, v in zip(names, a.b_direct))
+        print("per unit virtual inertia (equation fit): "
+              + _values(("b1", "b2", "b3"), a.b_direct, B_UNITS)
               + f"  omega_n = {a.omega_direct:.5f} rad/s")
     if args.c44:
-        print("dimensional [N m s^k/rad^k]: " + "  ".join(f"B{i + 1} = {v:.5g}" for i, v in enumerate(a.dimensional(args.c44))))
-    print("cycle  amplitude[deg]  zeta_eq")
+        print(f"dimensional, C44 = {args.c44:.6g} N m/rad: "
+              + _values(("B1", "B2", "B3"), a.dimensional(args.c44), DIMENSIONAL_UNITS))
+    else:
+        print("dimensional B_i = b_i C44 / omega0^2 [N m s^i/rad^i]: give --c44 [N m/rad]")
+    print("cycle  amplitude[deg]  zeta_eq[-]")
     for i, (amp, z) in enumerate(zip(a.zeta_cycle_amplitude, a.zeta_cycle)):
         print(f"{i:5d}  {np.degrees(amp):14.3f}  {z:.5f}")
     if args.plot is not None:

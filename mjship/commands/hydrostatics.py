@@ -101,6 +101,15 @@ def compute(ship, heels_deg, free_trim=True):
     }
 
 
+def restoring_unit(i, j):
+    """Unit of the restoring coefficient C_ij (DOFs 0..5, translations in m, rotations in rad):
+    a force (i < 3, N) or a moment (N m) per metre or per radian of displacement j."""
+    num = "N" if i < 3 else "N m"
+    if j >= 3:
+        return f"{num}/rad"
+    return "N/m" if i < 3 else "N"
+
+
 def warn_unstable(upright, file):
     """Print one warning line to stderr when GM_T or GM_L <= 0 (unstable upright).
 
@@ -160,10 +169,12 @@ def run(args):
            f"  BM_T {u['bm_t']:.4f} m, BM_L {u['bm_l']:.4f} m, KM_T {u['km_t']:.4f} m, "
            f"KM_L {u['km_l']:.4f} m",
            f"  GM_T {u['gm_t']:.4f} m, GM_L {u['gm_l']:.4f} m",
-           "  restoring matrix about G (heave, roll, pitch):"]
+           "  restoring matrix about G (heave, roll, pitch), C_ij force or moment i per unit "
+           "displacement j:"]
     C = np.array(res["stiffness_about_G"])
     for i in (2, 3, 4):
-        out.append("    " + " ".join(f"{C[i, j]:13.6g}" for j in (2, 3, 4)))
+        out.append("    " + "  ".join(f"C{i + 1}{j + 1} {C[i, j]:13.6g} {restoring_unit(i, j):9s}"
+                                      for j in (2, 3, 4)).rstrip())
     g = res["gz_curve"]
     out.append(f"  GZ curve ({'free' if g['free_trim'] else 'fixed'} trim):")
     out.append("    heel[deg]     GZ[m]     KN[m]  trim[deg]  draft[m]")

@@ -68,8 +68,18 @@ def run(args):
     return 0
 
 
+#: a DOF whose largest |RAO| is below this fraction of the largest |RAO| of all DOFs (m/m and
+#: rad/m alike) is zero to round-off (e.g. sway, roll and yaw in head seas on a symmetric hull)
+ROUNDOFF = 1e-9
+
+
 def plot_rao(out, path, title=""):
     """Plot |RAO| of the six DOFs against wave frequency, one curve per speed and heading.
+
+    A curve whose largest value is round-off (below :data:`ROUNDOFF` of the largest |RAO| of
+    all DOFs) is drawn as 0 and its legend entry says "0 to round-off" with the bound; a panel
+    where every curve is so has "0 to round-off" in its title, on a fixed axis instead of
+    an autoscaled one.
 
     Parameters
     ----------
@@ -79,26 +89,50 @@ def plot_rao(out, path, title=""):
         PNG file.
     title : str
         Added to the figure title.
-    """
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5), sharex=True)
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure written.
+    """
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(12, 6.5), layout="constrained")
+    axes = fig.subplots(2, 3, sharex=True)
     w = out["omega"].values
-    for ax, dof in zip(axes.ravel(), out["dof"].values):
-        scale, unit = (np.degrees(1), "deg/m") if dof in ("Roll", "Pitch", "Yaw") else (1.0, "m/m")
+    dofs = [str(d) for d in out["dof"].values]
+    amp = np.abs(out["rao"].values)
+    peak_all = float(np.nanmax(amp)) if amp.size else 0.0
+    for ax, dof in zip(axes.ravel(), dofs):
+        rot = dof in ("Roll", "Pitch", "Yaw")
+        scale, unit = (np.degrees(1), "deg/m") if rot else (1.0, "m/m")
+        zero_all, zero_any = True, False
         for iu, U in enumerate(out["forward_speed"].values):
             for ib, beta in enumerate(out["wave_direction"].values):
-                ax.plot(w, np.abs(out["rao"].values[iu, :, ib, list(out["dof"].values).index(dof)]) * scale,
-                        label=f"U {U:g} m/s, beta {np.degrees(beta):.0f} deg")
-        ax.set_title(dof)
-        ax.set_ylabel(unit)
+                y = amp[iu, :, ib, dofs.index(dof)]
+                label = f"U {U:g} m/s, beta {np.degrees(beta):.0f} deg"
+                peak = float(np.nanmax(y)) if y.size else 0.0
+                if peak_all > 0 and peak < ROUNDOFF * peak_all:
+                    zero_any = True
+                    ax.plot(w, np.zeros_like(y), "--",
+                            label=f"{label}: 0 to round-off (max {peak * scale:.1e} {unit})")
+                else:
+                    zero_all = False
+                    ax.plot(w, y * scale, label=label)
+        if zero_all:
+            ax.set_title(f"{dof}: 0 to round-off")
+            ax.set_ylim(-0.05, 1.0)
+            ax.legend(fontsize=7, loc="upper right")
+        else:
+            ax.set_title(dof)
+            if zero_any:
+                ax.legend(fontsize=7)
+        ax.set_ylabel(f"|{dof}| [{unit}]")
         ax.grid(alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel("wave frequency omega [rad/s]")
-    axes[0, 0].legend(fontsize=7)
+    if not axes[0, 0].get_legend():
+        axes[0, 0].legend(fontsize=7)
     fig.suptitle(f"RAOs {title}")
-    fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
+    return fig

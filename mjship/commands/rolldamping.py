@@ -103,7 +103,7 @@ def run(args):
     print(f"{ship.name}: Ikeda roll damping, omega = {omega:.4f} rad/s, U = {args.speed:.2f} m/s, {unit}")
     print(f"  L {hull.length:.2f} m  B {hull.beam:.2f} m  d {hull.draft:.2f} m  C_B {hull.cb:.3f}  "
           f"C_M {hull.cm:.3f}  OG {hull.og:.3f} m")
-    print("phi_a[deg] " + " ".join(f"{k:>11s}" for k in keys))
+    print("phi_a[deg] " + " ".join(f"{k:>11s}" for k in keys) + f"   (each {unit})")
     for i, a in enumerate(args.amplitudes):
         print(f"{a:10.2f} " + " ".join(f"{d[k][i]:11.4g}" for k in keys))
     if args.plot:

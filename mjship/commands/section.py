@@ -12,6 +12,17 @@ import numpy as np
 from mjship.errors import InputError
 
 
+#: units of the printed sectional coefficients per unit length, (sway, heave, roll, sway-roll):
+#: 3-D kg, kg m^2, kg m and N s/m, N m s, N s over a metre of length
+_A_UNITS = ("kg/m", "kg/m", "kg m", "kg")
+_B_UNITS = ("N s/m^2", "N s/m^2", "N s", "N s/m")
+
+
+def _unit_matrix(u):
+    """3x3 units [sway, heave, roll] from (22, 33, 44, 24) (heave-roll coupling as sway-roll)."""
+    return [[u[0], u[0], u[3]], [u[0], u[1], u[3]], [u[3], u[3], u[2]]]
+
+
 def add_parser(sub):
     """Register the ``section`` subcommand on the argparse subparsers ``sub``."""
     p = sub.add_parser("section", help="2-D section added mass and damping (Lewis or close-fit)")
@@ -85,18 +96,21 @@ def run(args):
                "a_inf": s.a_inf.tolist(), "dofs": names,
                "trapped_wave_omega": s.trapped_wave_omega.tolist(),
                "near_trapped": s.near_trapped.tolist(), "units": "SI per unit length",
+               "units_added_mass": _unit_matrix(_A_UNITS),
+               "units_damping": _unit_matrix(_B_UNITS), "units_omega": "rad/s",
                "lewis": None if s.lewis is None else [float(v) for v in s.lewis]}
         print(json.dumps(out, indent=1))
         return 0
-    print(f"# {s.method}: per unit length, about the waterline centre; rho = {s.rho}")
-    print(f"{'omega':>8} " + " ".join(f"{'A_' + a:>11}" for a in ("22", "33", "44", "24")) + " "
-          + " ".join(f"{'B_' + a:>11}" for a in ("22", "33", "44", "24")))
+    print(f"# {s.method}: per unit length, about the waterline centre; rho = {s.rho} kg/m^3")
+    heads = [f"A_{k} [{u}]" for k, u in zip(("22", "33", "44", "24"), _A_UNITS)] + \
+            [f"B_{k} [{u}]" for k, u in zip(("22", "33", "44", "24"), _B_UNITS)]
+    print(f"{'omega [rad/s]':>13} " + " ".join(f"{h:>14}" for h in heads))
     for i, w in enumerate(s.omega):
         A, B = s.added_mass[i], s.damping[i]
         vals = [A[0, 0], A[1, 1], A[2, 2], A[0, 2], B[0, 0], B[1, 1], B[2, 2], B[0, 2]]
         flag = "  near trapped-wave frequency" if s.near_trapped.size and s.near_trapped[i] else ""
-        print(f"{w:8.4f} " + " ".join(f"{v:11.4g}" for v in vals) + flag)
-    print(f"{'inf':>8} " + " ".join(f"{v:11.4g}" for v in (s.a_inf[0, 0], s.a_inf[1, 1], s.a_inf[2, 2], s.a_inf[0, 2])))
+        print(f"{w:13.4f} " + " ".join(f"{v:14.4g}" for v in vals) + flag)
+    print(f"{'inf':>13} " + " ".join(f"{v:14.4g}" for v in (s.a_inf[0, 0], s.a_inf[1, 1], s.a_inf[2, 2], s.a_inf[0, 2])))
     if s.lewis is not None:
         print(f"# Lewis a1 = {s.lewis[0]:.4f}, a3 = {s.lewis[1]:.4f}, M_s = {s.lewis[2]:.4f}"
               + (" (area coefficient clamped)" if s.lewis[3] else ""))

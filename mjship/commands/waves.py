@@ -98,12 +98,27 @@ def run_spectrum(a):
         from mjship.waves.plots import plot_spectra
         plot_spectra([spec], a.plot, w)
         out["plot"] = a.plot
+    out["s_peak"] = float(np.max(spec(w)))
+    units = {k: _SPECTRUM_UNITS.get(k, "") for k in out}
     if a.json:
-        print(json.dumps(out, indent=1, default=str))
+        print(json.dumps({**out, "units": units}, indent=1, default=str))
     else:
+        print(f"# spectral density S(omega) [m^2 s/rad] integrated over {w[0]:g} to {w[-1]:g} "
+              f"rad/s; moments m_n = int omega^n S domega")
         for k, v in out.items():
-            print(f"{k:24s} {v:.6g}" if isinstance(v, float) else f"{k:24s} {v}")
+            u = f" {units[k]}" if units[k] else ""
+            print(f"{k:24s} {v:.6g}{u}" if isinstance(v, float) else f"{k:24s} {v}{u}")
     return 0
+
+
+#: units of ``mjship waves spectrum``'s figures ("-" dimensionless, "" a name)
+_SPECTRUM_UNITS = {
+    "spectrum": "", "plot": "", "hs_spectrum": "m", "hs": "m", "tp": "s", "t1_exact": "s",
+    "tz_exact": "s", "t1": "s", "tz": "s", "tc": "s", "m0": "m^2", "m1": "m^2 rad/s",
+    "m2": "m^2 (rad/s)^2", "m3": "m^2 (rad/s)^3", "m4": "m^2 (rad/s)^4", "epsilon": "-",
+    "n_cycles": "-", "most_probable_extreme": "m", "expected_extreme": "m",
+    "ochi_extreme": "m", "risk": "-", "amplitude_average": "m", "amplitude_significant": "m",
+    "amplitude_one_tenth": "m", "amplitude_one_thousandth": "m", "s_peak": "m^2 s/rad"}
 
 
 def run_generate(a):
@@ -164,7 +179,7 @@ def run_encounter(a):
         ax.plot(we, encounter_spectrum(we, spec, a.speed, beta, a.depth), label="S_e(omega_e)")
         ax.plot(we, spec(we), "--", label="S(omega)")
         ax.set_xlabel("frequency [rad/s]")
-        ax.set_ylabel("[m^2 s/rad]")
+        ax.set_ylabel("spectral density [m^2 s/rad]")
         ax.set_ylim(0, 3 * spec(np.array([spec.wp]))[0])
         ax.legend()
         ax.grid(alpha=0.3)

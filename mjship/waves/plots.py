@@ -125,6 +125,7 @@ def plot_directional(spectrum, spreading, mean_direction, path, omega_max=2.0,
     pc = ax.pcolormesh(TH, W, E, shading="auto", cmap="viridis")
     fig.colorbar(pc, ax=ax, label="S(omega, theta) [m^2 s/rad^2]", shrink=0.75)
     ax.set_title(title, fontsize=10)
+    ax.set_xlabel("radius: omega [rad/s]; angle: direction of travel [deg]", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
