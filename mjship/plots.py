@@ -188,6 +188,7 @@ def output_figures(ds, owner, items, per_page=OUTPUTS_PER_PAGE):
             ax.set_visible(False)
         for ax in axes[max(len(page) - cols, 0):len(page)]:
             ax.set_xlabel("time [s]")
+            ax.tick_params(axis="x", labelbottom=True)   # above an empty cell of the last row
         what = f"{owner} outputs"
         if len(pages) > 1:
             what += f" (page {k + 1} of {len(pages)}, {len(items)} outputs)"

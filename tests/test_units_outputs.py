@@ -162,14 +162,14 @@ def test_decay_names_units(capsys, tmp_path):
     f = tmp_path / "decay.csv"
     np.savetxt(f, np.c_[t, phi], delimiter=",", header="time,roll", comments="")
     text = _out(capsys, ["decay", str(f)])
-    assert re.search(r"b1 = \S+ \[1/s\]", text) and re.search(r"b2 = \S+ \[1/rad\]", text)
-    assert re.search(r"a = \S+ \[-\]", text)
+    assert re.search(r"b1 \[1/s\] = \S+", text) and re.search(r"b2 \[1/rad\] = \S+", text)
+    assert re.search(r"a \[-\] = \S+", text)
     assert "give --c44 [N m/rad]" in text
     text = _out(capsys, ["decay", str(f), "--c44", "1e8", "--cubic"])
-    assert re.search(r"B1 = \S+ \[N m s/rad\]", text)
-    assert re.search(r"B2 = \S+ \[N m s\^2/rad\^2\]", text)
-    assert re.search(r"B3 = \S+ \[N m s\^3/rad\^3\]", text)
-    assert re.search(r"b3 = \S+ \[s/rad\^2\]", text)
+    assert re.search(r"B1 \[N m s/rad\] = \S+", text)
+    assert re.search(r"B2 \[N m s\^2/rad\^2\] = \S+", text)
+    assert re.search(r"B3 \[N m s\^3/rad\^3\] = \S+", text)
+    assert re.search(r"b3 \[s/rad\^2\] = \S+", text)
 
 
 def test_hydrostatics_table_names_units(capsys):

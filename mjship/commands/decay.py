@@ -16,8 +16,8 @@ DIMENSIONAL_UNITS = ("N m s/rad", "N m s^2/rad^2", "N m s^3/rad^3")
 
 
 def _values(names, values, units):
-    """``name = value unit`` for each coefficient, two spaces apart."""
-    return "  ".join(f"{n} = {v:.5g} [{u}]" for n, v, u in zip(names, values, units))
+    """``name [unit] = value`` for each coefficient, two spaces apart."""
+    return "  ".join(f"{n} [{u}] = {v:.5g}" for n, v, u in zip(names, values, units))
 
 
 def add_parser(sub):
