@@ -33,6 +33,10 @@ A ship file (all lengths in m, masses in kg; see ``assets/ships/*.toml``)::
     origin = "keel"              # mesh: where the mesh's z = 0 is: "keel" (the baseline, the
                                  #   default) or "waterline" (usual for CAD exports)
     offset = [0.0, 0.0, 0.0]     # mesh: translation [m] added to the (scaled) vertices
+    bilge_radius = 1.5           # any type, optional: the midship bilge radius R_b [m] for
+                                 #   Ikeda's eddy and bilge-keel damping (default: estimated per
+                                 #   section from B, T and the area coefficient); sections too
+                                 #   small for it take min(R_b, B_s / 2, T_s)
 
     [loading]
     draft = 6.0                  # either the loaded draft ...
@@ -71,7 +75,7 @@ _SECTIONS = {
     "ship": {"name", "rho", "g", "description"},
     "hull": {"type", "length", "beam", "depth", "draft", "cb", "cm", "file", "scale",
              "resolution", "offset", "origin", "alpha", "a2", "stations", "waterlines",
-             "half_breadths", "beams", "drafts", "sigmas"},
+             "half_breadths", "beams", "drafts", "sigmas", "bilge_radius"},
     "loading": {"draft", "displacement", "kg", "lcg", "tcg", "gyradius", "inertia"},
     "appendages": {"bilge_keels", "fins"},
     "compartments": None,
@@ -87,6 +91,8 @@ _HULL_KEYS = {
     "lewis_stations": {"type", "stations", "beams", "drafts", "sigmas", "depth", "resolution"},
     "mesh": {"type", "file", "scale", "origin", "offset"},
 }
+for _keys in _HULL_KEYS.values():   # any hull may state its bilge radius (Ikeda's roll damping)
+    _keys.add("bilge_radius")
 _ORIGINS = ("keel", "waterline")
 # a mesh whose lowest point is further below z = 0 than this fraction of its height is not in the
 # hull frame (keel at z = 0)
@@ -149,6 +155,7 @@ class Ship:
     appendages: dict = field(default_factory=dict)
     compartments_raw: list = field(default_factory=list)
     openings_raw: list = field(default_factory=list)
+    bilge_radius: float | None = None  # midship bilge radius [m] for Ikeda; None: estimated
 
     @property
     def gyradius(self):
@@ -225,6 +232,9 @@ class Ship:
         ship = _load(data["loading"], mesh, dims, rho, g, file)
         ship.name, ship.hull_type, ship.file, ship.toml_text = name, hull_type, file, text
         ship.length, ship.beam, ship.depth = dims
+        hull = _Reader(data["hull"], file, "hull")
+        if hull.has("bilge_radius"):
+            ship.bilge_radius = hull.number("bilge_radius", positive=True, required=True)
 
         app = data.get("appendages", {})
         check_keys(app, _SECTIONS["appendages"], file, "appendages")

@@ -64,7 +64,13 @@ def strips_from_ship(ship, n_stations=41):
     im = int(np.argmax(a))
     cm = float(a[im] / (b[im] * d[im]))
     og = float(ship.cog[2] - z_wl)
-    return HullStrips(x, dx, b, d, sigma, length, beam, draft, cb, min(cm, 0.999), og, volume=vol)
+    rb = getattr(ship, "bilge_radius", None)
+    if rb is not None:
+        # the given radius is the midship section's: a section too small for it takes the
+        # largest quarter circle that fits (its half beam or its draft)
+        rb = np.minimum(float(rb), np.minimum(0.5 * b, d))
+    return HullStrips(x, dx, b, d, sigma, length, beam, draft, cb, min(cm, 0.999), og, volume=vol,
+                      bilge_radius_s=rb)
 
 
 def keel_strips(ship, geom: KeelGeometry | None = None):

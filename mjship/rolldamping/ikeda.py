@@ -37,7 +37,9 @@ class HullStrips:
     x, dx: station positions and strip lengths (integration weights) [m]; beam, draft: sectional
     waterline beam B_s and draft d_s [m]; sigma: area coefficient A_s/(B_s d_s); length (L), beam
     (B), draft (mean d), cb, cm: main particulars; og: OG, G above the calm waterline [m];
-    wetted_surface: S_f [m^2] (default: Kato's approximation L (1.7 d + C_B B))."""
+    wetted_surface: S_f [m^2] (default: Kato's approximation L (1.7 d + C_B B)); bilge_radius_s:
+    the sections' bilge radii R_b [m] when known (default: Ikeda's estimate from B_s, d_s and
+    sigma, :func:`bilge_radius`)."""
 
     x: np.ndarray
     dx: np.ndarray
@@ -52,11 +54,16 @@ class HullStrips:
     og: float
     wetted_surface: float | None = None
     volume: float | None = None
+    bilge_radius_s: np.ndarray | None = None
 
     def __post_init__(self):
         for k in ("x", "dx", "beam_s", "draft_s", "sigma_s"):
             setattr(self, k, np.atleast_1d(np.asarray(getattr(self, k), dtype=float)))
         n = self.x.size
+        if self.bilge_radius_s is not None:
+            self.bilge_radius_s = np.broadcast_to(
+                np.asarray(self.bilge_radius_s, dtype=float), (n,)).copy()
+            _positive("bilge_radius_s", self.bilge_radius_s)
         for k in ("dx", "beam_s", "draft_s", "sigma_s"):
             if getattr(self, k).size != n:
                 raise InputError(f"needs one value per station ({n})", field=k, value=getattr(self, k).size)
@@ -166,7 +173,7 @@ def _og_clamped(og, draft, sigma):
     return np.maximum(og, -sigma * draft * (1.0 - 1e-9))
 
 
-def eddy_coefficient(beam, draft, sigma, og):
+def eddy_coefficient(beam, draft, sigma, og, rb=None):
     """Ikeda's (1978) sectional eddy coefficient C_R for zero speed (Vredeveldt & Journee 1993 "Eddy damping";
     Himeno 1981 eqs. 24-33), from the Lewis form of the section (mjship.strip.lewis, clamped):
 
@@ -177,7 +184,8 @@ def eddy_coefficient(beam, draft, sigma, og):
         f3 = 1 + 4 exp(-1.65e5 (1 - sigma)^2),  H0' = H0/(1 + OG/d),  sigma' = (sigma + OG/d)/(1 + OG/d)
 
     r_max is the larger of the Lewis radius at psi1 = 0 and psi2 = arccos(a1 (1 + a3)/(4 a3))/2
-    (psi from the keel); H, A, B are evaluated at that psi. Returns C_R (dimensionless)."""
+    (psi from the keel); H, A, B are evaluated at that psi. ``rb``: the sections' bilge radii
+    [m] when known (default Ikeda's estimate). Returns C_R (dimensionless)."""
     beam, draft, sigma, og = np.broadcast_arrays(*(np.asarray(a, float) for a in (beam, draft, sigma, og)))
     a1, a3, ms, _ = lewis_coefficients(beam, draft, sigma)
     a1, a3, ms = (np.asarray(v, float) for v in (a1, a3, ms))
@@ -213,7 +221,7 @@ def eddy_coefficient(beam, draft, sigma, og):
         gamma = np.where(hh > 1e-12, (np.sqrt(np.pi) * f3 * (rmax + 2 * ms / hh * np.sqrt(aa ** 2 + bb ** 2))
                                       / (2 * draft * (1 + ogd) * np.sqrt(h0p * sigp))), np.inf)
     cp = 0.5 * (0.87 * np.exp(-gamma) - 4 * np.exp(-0.187 * gamma) + 3)
-    rb = bilge_radius(beam, draft, sig)
+    rb = bilge_radius(beam, draft, sig) if rb is None else np.broadcast_to(rb, beam.shape)
     f1 = 0.5 * (1 + np.tanh(20 * sig - 14))
     f2 = 0.5 * (1 - np.cos(np.pi * sig)) - 1.5 * (1 - np.exp(5 - 5 * sig)) * np.sin(np.pi * sig) ** 2
     rbd = f1 * rb / draft
@@ -231,7 +239,7 @@ def eddy(hull: HullStrips, omega, phi_a, speed=0.0, rho=RHO_SEA):
     omega = _positive("omega", omega)
     phi_a = _positive("roll_amplitude", phi_a)
     speed = _positive("speed", speed, allow_zero=True)
-    cr = eddy_coefficient(hull.beam_s, hull.draft_s, hull.sigma_s, hull.og)
+    cr = eddy_coefficient(hull.beam_s, hull.draft_s, hull.sigma_s, hull.og, hull.bilge_radius_s)
     be0_unit = 4.0 / (3.0 * np.pi) * rho * np.sum(hull.draft_s ** 4 * cr * hull.dx)
     be0 = be0_unit * omega * phi_a
     k = 0.04 * hull.length * omega / np.where(speed > 0, speed, 1.0)
@@ -275,7 +283,7 @@ def wave_speed_factor(omega, speed, draft, g=G):
 
 
 # ---------------------------------------------------------------------------------- bilge keels
-def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho=RHO_SEA):
+def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho=RHO_SEA, rb=None):
     """Sectional bilge-keel damping per unit length for a PAIR of keels (Ikeda 1979 as written in
     Vredeveldt & Journee 1993 "Bilge keel damping", eqs. 21-24; Himeno 1981 eqs. 39-49). Returns (B'_N, B'_H).
 
@@ -290,7 +298,8 @@ def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho
                    A = (m3 + m4) m8 - m7^2,
                    B = m4^3/(3 (H0 - 0.215 m1)) + (1 - m1)^2 (2 m3 - m2)/(6 (1 - 0.215 m1)) + m1 (m3 m5 + m4 m6).
     (Ikeda's m8 as printed in Vredeveldt & Journee 1993 reads 0.414 in the second branch; 1.414
-    is taken, for continuity of m8 at S_0 = pi R_b / 4, as in Himeno 1981.) b = keel height, r = distance from the roll axis."""
+    is taken, for continuity of m8 at S_0 = pi R_b / 4, as in Himeno 1981.) b = keel height, r = distance from the roll axis;
+    ``rb``: the sections' bilge radii [m] when known (default Ikeda's estimate)."""
     args = np.broadcast_arrays(*(np.asarray(a, float) for a in
                                  (beam, draft, sigma, og, height, r_bk, omega, phi_a)))
     beam, draft, sigma, og, b, r, omega, phi_a = args
@@ -301,7 +310,8 @@ def bilge_keel_sectional(beam, draft, sigma, og, height, r_bk, omega, phi_a, rho
     cd = 22.5 * b / (np.pi * r * phi_a * f) + 2.4
     bn = 8.0 / (3.0 * np.pi) * rho * r ** 3 * b * omega * phi_a * f ** 2 * cd
 
-    rb = np.maximum(bilge_radius(beam, draft, sig), 1e-6 * draft)
+    rb = np.maximum(bilge_radius(beam, draft, sig) if rb is None else np.broadcast_to(rb, beam.shape),
+                    1e-6 * draft)
     m1 = rb / draft
     m2 = -og / draft
     m3 = 1 - m1 - m2
@@ -342,8 +352,10 @@ def bilge_keel(hull: HullStrips, keels: BilgeKeelStrips, omega, phi_a, rho=RHO_S
     xs = hull.x[order]
     interp = [np.interp(keels.x, xs, v[order]) for v in (hull.beam_s, hull.draft_s, hull.sigma_s)]
     w = keels.dx * keels.count / 2.0
+    rb = None if hull.bilge_radius_s is None else np.interp(keels.x, xs, hull.bilge_radius_s[order])
     bn, bh = bilge_keel_sectional(*interp, hull.og, keels.height, keels.r,
-                                  np.asarray(omega)[..., None], np.asarray(phi_a)[..., None], rho)
+                                  np.asarray(omega)[..., None], np.asarray(phi_a)[..., None], rho,
+                                  rb)
     return np.sum(bn * w, axis=-1), np.sum(bh * w, axis=-1)
 
 
