@@ -119,20 +119,9 @@ class BatchSimulation:
                           sim.eq, acc, sim.U)
 
     def _record(self, k, rec, t):
-        sim = self.members[k]
-        for i in sim._compiled_rows:
-            sim._forces[i] = sim._ff[i]
-        outs, st = {}, None
-        for i, (name, p) in enumerate(zip(sim.plugin_names, sim.plugins)):
-            if type(p).outputs is Plugin.outputs:
-                continue
-            if i in sim._compiled_rows:
-                st = st or self._state(k, t)
-                p.force(t, st, sim.states[i])
-            for key, val in p.outputs().items():
-                outs[f"{name}_{key}"] = val
         qa, da = self.qadr[k], self.dadr[k]
-        rec.record(t, self.data.qpos[qa:qa + 7], self.data.qvel[da:da + 6], sim._forces, outs)
+        self.members[k]._record_compiled(rec, None, t, self.data.qpos[qa:qa + 7],
+                                         self.data.qvel[da:da + 6], lambda: self._state(k, t))
 
     def run(self, progress=False):
         """Run every member to the duration (or its event). Returns the list of records."""

@@ -461,9 +461,14 @@ class Simulation:
                     self._record_compiled(rec, None)
                 break
 
-    def _record_compiled(self, rec, st):
+    def _record_compiled(self, rec, st, t=None, qpos=None, qvel=None, make_state=None):
         """Record the current instant of the compiled loop: the kernel's wrench per compiled
-        plugin; plugins' outputs refreshed by one call of their Python ``force``."""
+        plugin; plugins' outputs refreshed by one call of their Python ``force``.
+
+        A batch records its members through this too, giving the member's time, its qpos/qvel
+        slices and a function that builds its state (defaults: this simulation's own)."""
+        t = self.t if t is None else t
+        make_state = self.state if make_state is None else make_state
         for i in self._compiled_rows:
             self._forces[i] = self._ff[i]
         outs = {}
@@ -472,11 +477,12 @@ class Simulation:
                 continue
             if i in self._compiled_rows:
                 if st is None:
-                    st = self.state()
-                p.force(self.t, st, self.states[i])
+                    st = make_state()
+                p.force(t, st, self.states[i])
             for key, val in p.outputs().items():
                 outs[f"{name}_{key}"] = val
-        rec.record(self.t, self.data.qpos, self.data.qvel, self._forces, outs)
+        rec.record(t, self.data.qpos if qpos is None else qpos,
+                   self.data.qvel if qvel is None else qvel, self._forces, outs)
 
     def _record(self, rec, st):
         forces = self._forces
